@@ -1,0 +1,53 @@
+# emusim: EMU space-suit joint torques on a Simbody astronaut model.
+cmake_minimum_required(VERSION 3.16)
+project(emusim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(EMUSIM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(EMUSIM_BUILD_TESTS "Build the CTest suite" ON)
+option(EMUSIM_BUILD_EXAMPLES "Build the example executables" ON)
+option(EMUSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every executable of the build tree lands in build/bin (the tools are documented there).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+include(GNUInstallDirs)
+include(cmake/EmusimTargets.cmake)
+
+# Simbody and urdfdom are needed by the humanmodel (and later) libraries only;
+# the Preisach core in suitmodel does not include Simbody.
+find_package(Simbody 3.7 REQUIRED)
+find_package(urdfdom REQUIRED)
+
+add_subdirectory(suitmodel)
+if(EXISTS ${PROJECT_SOURCE_DIR}/humanmodel/CMakeLists.txt)
+  add_subdirectory(humanmodel)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/tasks/CMakeLists.txt)
+  add_subdirectory(tasks)
+endif()
+
+# Umbrella target: emusim::emusim links every library of the suite.
+add_library(emusim INTERFACE)
+add_library(emusim::emusim ALIAS emusim)
+target_link_libraries(emusim INTERFACE ${EMUSIM_LIBRARY_TARGETS})
+install(TARGETS emusim EXPORT emusimTargets)
+
+if(EMUSIM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(EMUSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# Data files (major loops, URDF, task definitions) are installed beside the libraries.
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim/models)
+emusim_install_package()

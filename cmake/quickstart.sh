@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# emusim quick start: installs missing Debian 12 packages, builds in Release, then
+#   run   - runs the main job (the elbow hysteresis test of thesis section 4.1)
+#   test  - runs the whole CTest suite
+# Environment: EMUSIM_BUILD_DIR (default ./build), EMUSIM_WERROR=ON|OFF (default OFF).
+set -euo pipefail
+mode=${1:-}
+if [[ "$mode" != run && "$mode" != test ]]; then
+  echo "usage: bash cmake/quickstart.sh run|test" >&2
+  exit 2
+fi
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+packages=(cmake make g++ libsimbody-dev liburdfdom-dev liburdfdom-tools libeigen3-dev
+          catch2 libbenchmark-dev python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "quickstart: installing ${missing[*]}"
+  sudo=""
+  [[ "$(id -u)" -ne 0 ]] && sudo=sudo
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+build=${EMUSIM_BUILD_DIR:-$root/build}
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
+cmake --build "$build" -j"$(nproc)"
+if [[ "$mode" == run ]]; then
+  "$build/bin/elbow_hysteresis_test" --output-dir "$root/results/elbow_hysteresis_test"
+else
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+fi

@@ -1,0 +1,27 @@
+# The CTest suite. Catch2 v2 test cases are registered one by one (catch_discover_tests).
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(emusim_catch_main STATIC catch_main.cpp)
+target_link_libraries(emusim_catch_main PUBLIC Catch2::Catch2)
+
+# emusim_add_test(<name> SOURCES ... DEPENDS ...): one Catch2 executable, every case a CTest.
+function(emusim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE emusim_catch_main ${ARG_DEPENDS})
+  target_compile_definitions(${name} PRIVATE
+    EMUSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    EMUSIM_MODELS_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/models")
+  emusim_set_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+add_subdirectory(foundation)
+add_subdirectory(suitmodel)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/humanmodel/CMakeLists.txt)
+  add_subdirectory(humanmodel)
+endif()
+if(EMUSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
