@@ -5,10 +5,10 @@
 add_executable(simbody_release_smoke simbody_release_smoke.cpp)
 emusim_use_simbody(simbody_release_smoke)
 emusim_set_warnings(simbody_release_smoke)
-add_test(NAME "foundation: Simbody code built as ${CMAKE_BUILD_TYPE} runs" COMMAND simbody_release_smoke)
+add_test(NAME foundation.simbody_code_built_as_${CMAKE_BUILD_TYPE}_runs COMMAND simbody_release_smoke)
 
 # Install the build tree into a scratch prefix, then configure, build and run a tiny consumer.
-add_test(NAME "foundation: find_package(emusim) consumer builds against the install tree"
+add_test(NAME foundation.install_tree_consumer_builds_and_runs
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
@@ -16,5 +16,5 @@ add_test(NAME "foundation: find_package(emusim) consumer builds against the inst
     -DCONSUMER_BINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-set_tests_properties("foundation: find_package(emusim) consumer builds against the install tree"
+set_tests_properties(foundation.install_tree_consumer_builds_and_runs
   PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,13 @@
+# emusim::suitmodel: the EMU suit-joint Preisach model. The core does not include Simbody.
+emusim_add_library(suitmodel
+  SOURCES
+    src/CsvTable.cpp
+    src/EverettSurface.cpp
+    src/FileOutput.cpp
+    src/MajorLoop.cpp
+    src/ModelFiles.cpp
+    src/MonotoneCubic.cpp
+    src/PreisachModel.cpp
+    src/TransitionFamily.cpp)
+
+emusim_add_tool(hysteresis_trace SOURCES tools/hysteresis_trace.cpp DEPENDS emusim::suitmodel)

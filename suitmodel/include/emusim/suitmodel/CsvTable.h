@@ -1,0 +1,41 @@
+#pragma once
+// A small numeric CSV reader for emusim's data files: leading '#' lines are provenance
+// comments (kept), the first other line is the header, every later line holds numbers.
+// Errors name the file, the line and the offending field.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+class CsvTable {
+public:
+  // Reads and parses `path`; throws emusim::Error if it is unreadable or malformed
+  // (ragged row, non-numeric or non-finite field, empty table).
+  static CsvTable readFile(const std::string& path);
+  // Parses CSV text; `sourceName` is used in error messages in place of a file name.
+  static CsvTable parse(const std::string& text, const std::string& sourceName);
+
+  const std::string& sourceName() const { return sourceName_; }
+  const std::vector<std::string>& header() const { return header_; }
+  const std::vector<std::string>& comments() const { return comments_; }
+  std::size_t rowCount() const { return rows_.size(); }
+
+  bool hasColumn(const std::string& name) const;
+  // Index of a column; throws emusim::Error naming the file and the columns it has.
+  std::size_t columnIndex(const std::string& name) const;
+  // All values of one column, in row order.
+  std::vector<double> column(const std::string& name) const;
+  double value(std::size_t row, std::size_t col) const { return rows_[row][col]; }
+  // 1-based line number of a data row in the source, for error messages.
+  std::size_t lineOfRow(std::size_t row) const { return lines_[row]; }
+
+private:
+  std::string sourceName_;
+  std::vector<std::string> comments_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<double>> rows_;
+  std::vector<std::size_t> lines_;
+};
+
+}  // namespace emusim

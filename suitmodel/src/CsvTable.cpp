@@ -1,0 +1,116 @@
+#include "emusim/suitmodel/CsvTable.h"
+
+#include "emusim/Error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace emusim {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+}  // namespace
+
+CsvTable CsvTable::readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(path + ": read error");
+  return parse(text.str(), path);
+}
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName) {
+  CsvTable table;
+  table.sourceName_ = sourceName;
+  std::istringstream in(text);
+  std::string raw;
+  std::size_t lineNo = 0;
+  while (std::getline(in, raw)) {
+    ++lineNo;
+    const std::string line = trim(raw);
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      if (table.header_.empty()) table.comments_.push_back(trim(line.substr(1)));
+      continue;
+    }
+    std::vector<std::string> fields = splitFields(line);
+    if (table.header_.empty()) {
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i].empty())
+          throw Error(sourceName + ":" + std::to_string(lineNo) + ": header column " +
+                      std::to_string(i + 1) + " has no name");
+        for (std::size_t j = 0; j < i; ++j)
+          if (fields[j] == fields[i])
+            throw Error(sourceName + ":" + std::to_string(lineNo) + ": duplicate column '" +
+                        fields[i] + "'");
+      }
+      table.header_ = fields;
+      continue;
+    }
+    if (fields.size() != table.header_.size())
+      throw Error(sourceName + ":" + std::to_string(lineNo) + ": expected " +
+                  std::to_string(table.header_.size()) + " fields (as in the header), found " +
+                  std::to_string(fields.size()));
+    std::vector<double> values(fields.size());
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const std::string& f = fields[i];
+      char* end = nullptr;
+      errno = 0;
+      const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
+      if (f.empty() || end != f.c_str() + f.size() || errno == ERANGE)
+        throw Error(sourceName + ":" + std::to_string(lineNo) + ": column '" + table.header_[i] +
+                    "': '" + f + "' is not a number");
+      if (!std::isfinite(v))
+        throw Error(sourceName + ":" + std::to_string(lineNo) + ": column '" + table.header_[i] +
+                    "': value '" + f + "' is not finite");
+      values[i] = v;
+    }
+    table.rows_.push_back(std::move(values));
+    table.lines_.push_back(lineNo);
+  }
+  if (table.header_.empty()) throw Error(sourceName + ": no header line (file is empty?)");
+  if (table.rows_.empty()) throw Error(sourceName + ": header but no data rows");
+  return table;
+}
+
+bool CsvTable::hasColumn(const std::string& name) const {
+  for (const auto& h : header_)
+    if (h == name) return true;
+  return false;
+}
+
+std::size_t CsvTable::columnIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < header_.size(); ++i)
+    if (header_[i] == name) return i;
+  std::string have;
+  for (const auto& h : header_) have += (have.empty() ? "" : ",") + h;
+  throw Error(sourceName_ + ": missing column '" + name + "' (columns are: " + have + ")");
+}
+
+std::vector<double> CsvTable::column(const std::string& name) const {
+  const std::size_t c = columnIndex(name);
+  std::vector<double> out(rows_.size());
+  for (std::size_t r = 0; r < rows_.size(); ++r) out[r] = rows_[r][c];
+  return out;
+}
+
+}  // namespace emusim

@@ -1,0 +1,182 @@
+#include "emusim/suitmodel/EverettSurface.h"
+
+#include "emusim/Error.h"
+#include "emusim/suitmodel/MonotoneCubic.h"
+#include "emusim/suitmodel/Units.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace emusim {
+namespace {
+
+std::vector<double> gridNodes(double lo, double hi, double spacing) {
+  std::vector<double> nodes;
+  const double n = std::floor((hi - lo) / spacing + 1e-9);
+  for (int i = 0; i <= static_cast<int>(n); ++i) nodes.push_back(lo + i * spacing);
+  if (hi - nodes.back() > 1e-9 * spacing) nodes.push_back(hi);
+  else nodes.back() = hi;
+  return nodes;
+}
+
+// Torque on a reversal curve at angle b, linear between its samples (keeps the curves'
+// ordering, hence the validity rule, exactly as the data have it).
+double curveTorque_Nm(const ReversalCurve& c, double b) {
+  const auto& x = c.angle_rad;
+  if (b <= x.front()) return c.torque_Nm.front();
+  if (b >= x.back()) return c.torque_Nm.back();
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), b) - x.begin()) - 1;
+  const double t = (b - x[k]) / (x[k + 1] - x[k]);
+  return c.torque_Nm[k] + t * (c.torque_Nm[k + 1] - c.torque_Nm[k]);
+}
+
+std::string deg(double rad) {
+  std::ostringstream s;
+  s.precision(6);
+  s << rad * kDegPerRad;
+  return s.str();
+}
+
+// Cubic on [0, h] from end values v0, v1 and end slopes d0, d1: monomial coefficients c0..c3.
+std::array<std::array<double, 4>, 4> hermiteToMonomial(double h) {
+  // rows: c0..c3; columns: v0, v1, d0, d1
+  return {{{1, 0, 0, 0},
+           {0, 0, 1, 0},
+           {-3 / (h * h), 3 / (h * h), -2 / h, -1 / h},
+           {2 / (h * h * h), -2 / (h * h * h), 1 / (h * h), 1 / (h * h)}}};
+}
+
+}  // namespace
+
+EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const SurfaceOptions& options) {
+  if (!(options.nodeSpacing_deg > 0.0) || !std::isfinite(options.nodeSpacing_deg))
+    throw Error("surface options: nodeSpacing_deg must be > 0");
+  EverettSurface s;
+  s.name_ = family.name();
+  s.minAngle_rad_ = family.minAngle_rad();
+  s.maxAngle_rad_ = family.maxAngle_rad();
+  s.negativeSaturation_Nm_ = family.negativeSaturation_Nm();
+  s.smooth_ = options.interpolation == SurfaceInterpolation::SmoothMonotone;
+  const double spacing = options.nodeSpacing_deg * kRadPerDeg;
+  s.node_rad_ = gridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing);
+  if (s.node_rad_.size() < 2) throw Error(s.name_ + ": node spacing larger than the angle range");
+  s.inverseSpacing_ = 1.0 / spacing;
+  s.cellsPerSide_ = s.node_rad_.size() - 1;
+  const std::size_t n = s.node_rad_.size();
+  s.value_Nm_.assign(n * n, 0.0);
+
+  // E at the nodes: at fixed beta, piecewise linear in the reversal angle through the
+  // diagonal (E = 0) and every reversal curve that reaches beta.
+  for (std::size_t j = 0; j < n; ++j) {
+    const double beta = s.node_rad_[j];
+    std::vector<double> anchorAlpha{beta}, anchorE{0.0};
+    for (const ReversalCurve& c : family.curves()) {
+      if (c.reversal_rad <= beta + 1e-12) continue;
+      anchorAlpha.push_back(c.reversal_rad);
+      anchorE.push_back(0.5 * (c.torque_Nm.back() - curveTorque_Nm(c, beta)));
+    }
+    for (std::size_t i = j + 1; i < n; ++i) {
+      const double alpha = s.node_rad_[i];
+      std::size_t k = 1;
+      while (k + 1 < anchorAlpha.size() && anchorAlpha[k] < alpha) ++k;
+      const double t = (alpha - anchorAlpha[k - 1]) / (anchorAlpha[k] - anchorAlpha[k - 1]);
+      const double e = anchorE[k - 1] + std::min(t, 1.0) * (anchorE[k] - anchorE[k - 1]);
+      s.value_Nm_[i * n + j] = e;
+      s.value_Nm_[j * n + i] = -e;
+    }
+  }
+
+  // Validity rule (see header). Round-off allowance: 1e-12 of the largest node value.
+  double scale = 1.0;
+  for (double v : s.value_Nm_) scale = std::max(scale, std::abs(v));
+  const double tol = 1e-12 * scale;
+  s.minMixedDifference_Nm_ = 0.0;
+  for (std::size_t i = 1; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const double e = s.nodeValue_Nm(i, j);
+      if (e < -tol)
+        throw Error(s.name_ + ": invalid reversal-curve family: the curve from " + deg(s.node_rad_[i]) +
+                    " deg rises above the increasing branch at " + deg(s.node_rad_[j]) +
+                    " deg (E = " + std::to_string(e) + " N m < 0)");
+      if (i + 1 < n) {
+        const double mixed = s.nodeValue_Nm(i + 1, j + 1) - s.nodeValue_Nm(i + 1, j) -
+                             s.nodeValue_Nm(i, j + 1) + s.nodeValue_Nm(i, j);
+        if (j + 1 <= i) s.minMixedDifference_Nm_ = std::min(s.minMixedDifference_Nm_, mixed);
+        if (j + 1 <= i && mixed < -tol)
+          throw Error(s.name_ + ": invalid reversal-curve family: negative Preisach density "
+                      "(validity rule of thesis eq. 3.11) in the cell alpha " +
+                      deg(s.node_rad_[i]) + ".." + deg(s.node_rad_[i + 1]) + " deg, beta " +
+                      deg(s.node_rad_[j]) + ".." + deg(s.node_rad_[j + 1]) +
+                      " deg: mixed difference " + std::to_string(mixed) + " N m; curves reversing "
+                      "at higher angles must be flatter there");
+      }
+    }
+  }
+  if (s.smooth_) s.buildSmoothCells();
+  else s.buildBilinearCells();
+  return s;
+}
+
+void EverettSurface::buildBilinearCells() {
+  // On the diagonal cells the antisymmetric corner values make D = 0, so the cell is the
+  // thesis's triangular plane (eq. 3.14) on each side of the diagonal.
+  const std::size_t n = nodeCount(), m = cellsPerSide_;
+  coefficients_.assign(m * m * 4, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double hx = node_rad_[i + 1] - node_rad_[i];
+    for (std::size_t j = 0; j < m; ++j) {
+      const double hy = node_rad_[j + 1] - node_rad_[j];
+      const double f00 = value_Nm_[i * n + j], f10 = value_Nm_[(i + 1) * n + j];
+      const double f01 = value_Nm_[i * n + j + 1], f11 = value_Nm_[(i + 1) * n + j + 1];
+      double* c = &coefficients_[(i * m + j) * 4];
+      c[0] = f00;
+      c[1] = (f10 - f00) / hx;
+      c[2] = (f01 - f00) / hy;
+      c[3] = (f11 - f10 - f01 + f00) / (hx * hy);
+    }
+  }
+}
+
+void EverettSurface::buildSmoothCells() {
+  const std::size_t n = nodeCount(), m = cellsPerSide_;
+  // Shape-preserving node slopes along each grid line of the extended square grid.
+  std::vector<double> dAlpha(n * n), dBeta(n * n), line(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) line[i] = value_Nm_[i * n + j];
+    const std::vector<double> d = MonotoneCubic::shapePreservingSlopes(node_rad_, line);
+    for (std::size_t i = 0; i < n; ++i) dAlpha[i * n + j] = d[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) line[j] = value_Nm_[i * n + j];
+    const std::vector<double> d = MonotoneCubic::shapePreservingSlopes(node_rad_, line);
+    for (std::size_t j = 0; j < n; ++j) dBeta[i * n + j] = d[j];
+  }
+  coefficients_.assign(m * m * 16, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto Mx = hermiteToMonomial(node_rad_[i + 1] - node_rad_[i]);
+    for (std::size_t j = 0; j < m; ++j) {
+      const auto My = hermiteToMonomial(node_rad_[j + 1] - node_rad_[j]);
+      auto at = [&](const std::vector<double>& v, std::size_t di, std::size_t dj) {
+        return v[(i + di) * n + (j + dj)];
+      };
+      // G[r][q]: r over (value at x0, value at x1, slope at x0, slope at x1) in alpha,
+      // q likewise in beta; the twist (mixed slope) is zero at the nodes.
+      const double G[4][4] = {
+          {at(value_Nm_, 0, 0), at(value_Nm_, 0, 1), at(dBeta, 0, 0), at(dBeta, 0, 1)},
+          {at(value_Nm_, 1, 0), at(value_Nm_, 1, 1), at(dBeta, 1, 0), at(dBeta, 1, 1)},
+          {at(dAlpha, 0, 0), at(dAlpha, 0, 1), 0.0, 0.0},
+          {at(dAlpha, 1, 0), at(dAlpha, 1, 1), 0.0, 0.0}};
+      double* c = &coefficients_[(i * m + j) * 16];
+      for (int p = 0; p < 4; ++p)
+        for (int q = 0; q < 4; ++q) {
+          double sum = 0.0;
+          for (int r = 0; r < 4; ++r)
+            for (int t = 0; t < 4; ++t) sum += Mx[p][r] * G[r][t] * My[q][t];
+          c[p * 4 + q] = sum;
+        }
+    }
+  }
+}
+
+}  // namespace emusim

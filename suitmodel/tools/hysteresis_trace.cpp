@@ -1,0 +1,136 @@
+// hysteresis_trace: runs a suit joint's Preisach model along a recorded angle sequence, or
+// writes its Everett surface on a grid. See --help.
+#include "emusim/Error.h"
+#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/suitmodel/PreisachModel.h"
+#include "emusim/suitmodel/Units.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace {
+
+const char* kUsage =
+    "usage: hysteresis_trace --joint elbow|shoulder|knee|PATH --input FILE --output FILE\n"
+    "                        [--initial ascending|descending] [model options]\n"
+    "       hysteresis_trace --joint J --everett STEP_DEG --output FILE [model options]\n"
+    "\n"
+    "Trace mode: FILE is a CSV with a column angle_deg (other columns ignored). The output CSV\n"
+    "has angle_deg,torque_Nm, one row per input row, in order, at full double precision. The\n"
+    "model starts on the given initial branch (default ascending: came up from the minimum\n"
+    "angle) at the first row's angle; every change of direction is a reversal.\n"
+    "Everett mode: writes alpha_deg,beta_deg,everett_Nm on a STEP_DEG grid over the triangle\n"
+    "min <= beta <= alpha <= max (thesis Figure 4.2).\n"
+    "\n"
+    "Torque: N m, positive when the suit pushes the joint toward smaller angles.\n"
+    "Model options:\n"
+    "  --reversal-curves FILE      measured first-order reversal curves\n"
+    "                              (reversal_angle_deg,angle_deg,torque_Nm) instead of --joint\n"
+    "  --family powerlaw|thesis    reversal curves generated from the major loop (default powerlaw)\n"
+    "  --interpolation bilinear|smooth   Everett cells (default bilinear, as the thesis)\n"
+    "  --node-spacing DEG          Everett node spacing (default 2)\n"
+    "  --help                      this text\n";
+
+struct Usage {
+  std::string message;
+};
+
+double parseNumber(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw Usage{option + " expects a number, got '" + text + "'"};
+  return v;
+}
+
+int run(int argc, char** argv) {
+  std::map<std::string, std::string> opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    static const char* known[] = {"--joint", "--input", "--output", "--initial", "--everett",
+                                  "--reversal-curves", "--family", "--interpolation", "--node-spacing"};
+    bool ok = false;
+    for (const char* k : known) ok = ok || a == k;
+    if (!ok) throw Usage{"unknown option '" + a + "'"};
+    if (i + 1 >= argc) throw Usage{a + " needs a value"};
+    opt[a] = argv[++i];
+  }
+  if (!opt.count("--output")) throw Usage{"--output FILE is required"};
+  if (opt.count("--joint") == opt.count("--reversal-curves"))
+    throw Usage{"give exactly one of --joint and --reversal-curves"};
+  if (opt.count("--everett") == opt.count("--input"))
+    throw Usage{"give exactly one of --input FILE (trace) and --everett STEP_DEG (surface)"};
+
+  emusim::FamilyOptions family;
+  if (opt.count("--family")) {
+    if (opt["--family"] == "thesis") family.construction = emusim::FamilyConstruction::ThesisAppendixA;
+    else if (opt["--family"] != "powerlaw") throw Usage{"--family must be powerlaw or thesis"};
+  }
+  emusim::SurfaceOptions surface;
+  if (opt.count("--interpolation")) {
+    if (opt["--interpolation"] == "smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
+    else if (opt["--interpolation"] != "bilinear") throw Usage{"--interpolation must be bilinear or smooth"};
+  }
+  if (opt.count("--node-spacing")) surface.nodeSpacing_deg = parseNumber("--node-spacing", opt["--node-spacing"]);
+  emusim::InitialBranch initial = emusim::InitialBranch::Ascending;
+  if (opt.count("--initial")) {
+    if (opt["--initial"] == "descending") initial = emusim::InitialBranch::Descending;
+    else if (opt["--initial"] != "ascending") throw Usage{"--initial must be ascending or descending"};
+  }
+
+  const emusim::PreisachModel model =
+      opt.count("--joint")
+          ? emusim::PreisachModel::fromMajorLoopFile(emusim::majorLoopFileForJoint(opt["--joint"]), family, surface)
+          : emusim::PreisachModel::fromReversalCurveFile(opt["--reversal-curves"], surface);
+
+  std::string out;
+  if (opt.count("--everett")) {
+    const double step_deg = parseNumber("--everett", opt["--everett"]);
+    if (!(step_deg > 0)) throw Usage{"--everett STEP_DEG must be > 0"};
+    const emusim::EverettSurface& s = model.surface();
+    const double lo = s.minAngle_rad() * emusim::kDegPerRad, hi = s.maxAngle_rad() * emusim::kDegPerRad;
+    const long n = static_cast<long>(std::floor((hi - lo) / step_deg + 1e-9));
+    if (n > 20000) throw Usage{"--everett STEP_DEG is too small for the angle range"};
+    out = "alpha_deg,beta_deg,everett_Nm\n";
+    for (long i = 0; i <= n; ++i)
+      for (long j = 0; j <= i; ++j) {
+        const double a = lo + i * step_deg, b = lo + j * step_deg;
+        out += emusim::formatFullPrecision(a) + "," + emusim::formatFullPrecision(b) + "," +
+               emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
+      }
+  } else {
+    const emusim::CsvTable input = emusim::CsvTable::readFile(opt["--input"]);
+    const std::vector<double> angle_deg = input.column("angle_deg");
+    emusim::PreisachHistory history = model.makeHistory(initial, angle_deg.front() * emusim::kRadPerDeg);
+    out = "angle_deg,torque_Nm\n";
+    for (double a : angle_deg) {
+      const double torque = model.advance(history, a * emusim::kRadPerDeg);
+      out += emusim::formatFullPrecision(a) + "," + emusim::formatFullPrecision(torque) + "\n";
+    }
+  }
+  emusim::writeFileAtomically(opt["--output"], out);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const Usage& u) {
+    std::cerr << "error: " << u.message << " (see --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(preisach_benchmark preisach_benchmark.cpp)
+target_link_libraries(preisach_benchmark PRIVATE emusim::suitmodel benchmark::benchmark)
+emusim_set_warnings(preisach_benchmark)

@@ -1,0 +1,35 @@
+#include "emusim/Error.h"
+#include "emusim/suitmodel/CsvTable.h"
+
+#include <catch2/catch.hpp>
+
+using emusim::CsvTable;
+using Catch::Matchers::Contains;
+
+TEST_CASE("CsvTable reads comments, header and numbers with their line numbers") {
+  const CsvTable t = CsvTable::parse("# source: test\n# second\nangle_deg, torque_Nm\n1,2.5\n\n3,-4e-1\n", "mem");
+  REQUIRE(t.comments().size() == 2);
+  CHECK(t.comments()[0] == "source: test");
+  REQUIRE(t.header() == std::vector<std::string>{"angle_deg", "torque_Nm"});
+  REQUIRE(t.rowCount() == 2);
+  CHECK(t.column("torque_Nm") == std::vector<double>{2.5, -0.4});
+  CHECK(t.lineOfRow(1) == 6);
+}
+
+TEST_CASE("CsvTable rejects malformed input naming the source, line and column") {
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2\n3\n", "f.csv"), Contains("f.csv:3") && Contains("expected 2 fields"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,x2\n", "f.csv"),
+                    Contains("f.csv:2") && Contains("column 'b'") && Contains("not a number"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,nan\n", "f.csv"), Contains("f.csv:2") && Contains("not finite"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,inf\n", "f.csv"), Contains("not finite"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,a\n1,2\n", "f.csv"), Contains("duplicate column 'a'"));
+  CHECK_THROWS_WITH(CsvTable::parse("# only a comment\n", "f.csv"), Contains("no header"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n", "f.csv"), Contains("no data rows"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\n", "f.csv"), Contains("column 'b'"));
+}
+
+TEST_CASE("CsvTable reports a missing column and an unreadable file") {
+  const CsvTable t = CsvTable::parse("a,b\n1,2\n", "f.csv");
+  CHECK_THROWS_WITH(t.column("angle_deg"), Contains("missing column 'angle_deg'") && Contains("a,b"));
+  CHECK_THROWS_WITH(CsvTable::readFile("/nonexistent/dir/x.csv"), Contains("/nonexistent/dir/x.csv") && Contains("cannot open"));
+}
