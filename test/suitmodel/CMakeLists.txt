@@ -6,5 +6,5 @@ emusim_add_test(suitmodel_tests
     transition_family_test.cpp
     everett_surface_test.cpp
     preisach_model_test.cpp
-    relay_reference_test.cpp
+    preisach_reference_test.cpp
   DEPENDS emusim::suitmodel)

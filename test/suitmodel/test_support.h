@@ -39,7 +39,9 @@ inline PreisachModel modelFor(const std::string& joint, SurfaceInterpolation int
   SurfaceOptions s;
   s.interpolation = interp;
   s.nodeSpacing_deg = spacing_deg;
-  return PreisachModel::fromMajorLoopFile(shippedLoop(joint), {}, s, history);
+  FamilyOptions f;
+  f.curveSpacing_deg = spacing_deg;  // one generated reversal curve per surface node
+  return PreisachModel::fromMajorLoopFile(shippedLoop(joint), f, s, history);
 }
 
 inline double rad(double deg) { return deg * kRadPerDeg; }
