@@ -8,3 +8,7 @@ emusim_add_test(suitmodel_tests
     preisach_model_test.cpp
     preisach_reference_test.cpp
   DEPENDS emusim::suitmodel)
+
+add_test(NAME suitmodel.hysteresis_trace_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hysteresis_trace_cli_test.sh
+          $<TARGET_FILE:hysteresis_trace> ${CMAKE_CURRENT_BINARY_DIR}/hysteresis_trace_cli)

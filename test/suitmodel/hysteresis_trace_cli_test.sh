@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# End-to-end checks of the hysteresis_trace tool: a good run, the Everett grid, and every
+# class of bad input getting one 'error:' line, a non-zero exit and no output file.
+# usage: hysteresis_trace_cli_test.sh TOOL SCRATCH_DIR
+set -u
+tool=$1
+dir=$2
+rm -rf "$dir" && mkdir -p "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+printf 'time_s,angle_deg\n0,35\n1,74\n2,45\n3,64\n4,80\n5,35\n' > "$dir/motion.csv"
+"$tool" --joint elbow --input "$dir/motion.csv" --output "$dir/trace.csv" || fail "good trace exited non-zero"
+[[ "$(head -1 "$dir/trace.csv")" == "angle_deg,torque_Nm" ]] || fail "trace header"
+[[ "$(wc -l < "$dir/trace.csv")" -eq 7 ]] || fail "trace must have one row per input row"
+[[ "$(sed -n 2p "$dir/trace.csv")" == 35,* ]] || fail "trace keeps the input order"
+# Torque at 80 deg after the 74/45 minor loop is back on the major increasing branch: it equals
+# a direct ascent 35 -> 80 (wiping-out through the tool), printed with 17 digits.
+printf 'angle_deg\n35\n80\n' > "$dir/direct.csv"
+"$tool" --joint elbow --input "$dir/direct.csv" --output "$dir/direct_out.csv" || fail "direct run"
+[[ "$(sed -n 6p "$dir/trace.csv")" == "$(sed -n 3p "$dir/direct_out.csv")" ]] || fail "wiping-out through the tool"
+
+"$tool" --joint knee --everett 10 --output "$dir/everett.csv" || fail "everett grid exited non-zero"
+[[ "$(head -1 "$dir/everett.csv")" == "alpha_deg,beta_deg,everett_Nm" ]] || fail "everett header"
+# 0..110 deg in 10-degree steps: 12 nodes, 12*13/2 = 78 rows with beta <= alpha.
+[[ "$(($(wc -l < "$dir/everett.csv") - 1))" -eq 78 ]] || fail "everett grid row count"
+"$tool" --help | grep -q "usage: hysteresis_trace" || fail "--help"
+
+expect_error() {  # expect_error NAME PATTERN ARGS...
+  local name=$1 pattern=$2
+  shift 2
+  rm -f "$dir/out.csv"
+  "$tool" "$@" --output "$dir/out.csv" > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$?
+  [[ $rc -ne 0 ]] || fail "$name: exit code 0"
+  [[ "$(wc -l < "$dir/stderr")" -eq 1 ]] || fail "$name: expected one stderr line, got: $(cat "$dir/stderr")"
+  grep -q "^error: .*$pattern" "$dir/stderr" || fail "$name: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
+  [[ ! -e "$dir/out.csv" && ! -e "$dir/out.csv.partial" ]] || fail "$name: an output file was written"
+}
+printf 'time_s,angle\n0,1\n' > "$dir/nocol.csv"
+printf 'angle_deg\n35\nforty\n' > "$dir/text.csv"
+printf 'angle_deg\n35\nnan\n' > "$dir/nan.csv"
+printf 'angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n0,1,1\n10,0,2\n20,3,3\n' > "$dir/badloop.csv"
+expect_error "unknown joint" "unknown suit joint 'wrist'" --joint wrist --input "$dir/motion.csv"
+expect_error "missing column" "missing column 'angle_deg'" --joint elbow --input "$dir/nocol.csv"
+expect_error "non-numeric" "text.csv:3.*not a number" --joint elbow --input "$dir/text.csv"
+expect_error "non-finite" "nan.csv:3.*not finite" --joint elbow --input "$dir/nan.csv"
+expect_error "unreadable" "cannot open" --joint elbow --input "$dir/absent.csv"
+expect_error "bad loop file" "badloop.csv:3.*below the decreasing" --joint "$dir/badloop.csv" --input "$dir/motion.csv"
+expect_error "unknown option" "unknown option '--speed'" --joint elbow --input "$dir/motion.csv" --speed 3
+expect_error "bad initial" "--initial must be" --joint elbow --input "$dir/motion.csv" --initial sideways
+expect_error "bad step" "--everett expects a number" --joint elbow --everett fine
+expect_error "both modes" "exactly one of --input" --joint elbow --input "$dir/motion.csv" --everett 2
+
+if [[ $failures -ne 0 ]]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all hysteresis_trace checks passed"
