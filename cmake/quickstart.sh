@@ -27,7 +27,9 @@ build=${EMUSIM_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
 cmake --build "$build" -j"$(nproc)"
 if [[ "$mode" == run ]]; then
-  "$build/bin/elbow_hysteresis_test" --output-dir "$root/results/elbow_hysteresis_test"
+  out="$root/results/elbow_hysteresis_test"
+  "$build/bin/elbow_hysteresis_test" --output-dir "$out"
+  /usr/bin/python3 "$root/examples/plot_elbow_hysteresis.py" "$out"
 else
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 fi
