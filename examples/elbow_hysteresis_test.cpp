@@ -14,9 +14,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace {
@@ -51,10 +51,10 @@ int main(int argc, char** argv) {
         return 0;
       } else throw emusim::Error("unknown option '" + a + "' (see --help)");
     }
-    ::mkdir(dir.c_str(), 0755);
-    struct stat st{};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-      throw emusim::Error(dir + ": cannot create the output directory");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir))
+      throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
 
     const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
     const emusim::PreisachModel model = emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface);
