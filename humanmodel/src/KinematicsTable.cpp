@@ -1,0 +1,166 @@
+#include "emusim/humanmodel/KinematicsTable.h"
+
+#include "emusim/Error.h"
+#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/suitmodel/CsvTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace emusim {
+
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
+    return static_cast<char>(std::tolower(c));
+  });
+  return ext;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+KinematicsTable KinematicsTable::readFile(const std::string& path) {
+  KinematicsTable k;
+  k.source_ = path;
+  const std::string ext = extensionOf(path);
+  if (ext == "csv") {
+    const CsvTable csv = CsvTable::readFile(path);
+    const std::size_t t = csv.columnIndex("time");
+    if (t != 0) throw Error(path + ": the first column must be 'time'");
+    for (std::size_t r = 0; r < csv.rowCount(); ++r) {
+      k.time_.push_back(csv.value(r, 0));
+      k.lines_.push_back(csv.lineOfRow(r));
+    }
+    for (std::size_t c = 1; c < csv.header().size(); ++c) {
+      k.labels_.push_back(csv.header()[c]);
+      std::vector<double> col;
+      for (std::size_t r = 0; r < csv.rowCount(); ++r) col.push_back(csv.value(r, c));
+      k.columns_.push_back(std::move(col));
+    }
+  } else if (ext == "mot" || ext == "sto") {
+    const StorageTable s = StorageTable::readFile(path);
+    k.inDegrees_ = s.inDegreesGiven ? s.inDegrees : (ext == "mot");
+    for (std::size_t r = 0; r < s.rows.size(); ++r) {
+      k.time_.push_back(s.rows[r][0]);
+      k.lines_.push_back(s.lineOfRow(r));
+    }
+    for (std::size_t c = 1; c < s.labels.size(); ++c) {
+      k.labels_.push_back(s.labels[c]);
+      std::vector<double> col;
+      for (const auto& row : s.rows) col.push_back(row[c]);
+      k.columns_.push_back(std::move(col));
+    }
+  } else {
+    throw Error(path + ": unknown kinematics format '." + ext +
+                "'; expected .csv (radians) or an OpenSim .mot/.sto");
+  }
+  for (std::size_t i = 0; i < k.labels_.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (k.labels_[i] == k.labels_[j])
+        throw Error(path + ": column '" + k.labels_[i] + "' appears twice");
+  if (k.time_.empty()) throw Error(path + ": no frames");
+  for (std::size_t r = 1; r < k.time_.size(); ++r)
+    if (!(k.time_[r] > k.time_[r - 1]))
+      throw Error(path + ":" + std::to_string(k.lines_[r]) + ": time must increase strictly (" +
+                  std::to_string(k.time_[r]) + " after " + std::to_string(k.time_[r - 1]) + ")");
+  return k;
+}
+
+CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
+                                                    int splineDegree) const {
+  const auto& coords = model.getCoordinates();
+  const int n = static_cast<int>(coords.size());
+  const int frames = static_cast<int>(time_.size());
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < labels_.size(); ++i) column[labels_[i]] = i;
+
+  // Every column must belong to a coordinate (catches misspelt names).
+  for (const std::string& l : labels_) {
+    std::string base = l;
+    if (endsWith(l, "_speed")) base = l.substr(0, l.size() - 6);
+    else if (endsWith(l, "_acceleration")) base = l.substr(0, l.size() - 13);
+    if (model.findCoordinateIndex(base) < 0 && model.findCoordinateIndex(l) < 0)
+      throw Error(source_ + ": column '" + l + "' matches no coordinate of " +
+                  model.getDescription().sourceName() +
+                  " (expected <coordinate>, <coordinate>_speed or <coordinate>_acceleration)");
+  }
+
+  CoordinateTrajectory out;
+  out.time_s = time_;
+  out.q.resize(frames, n);
+  out.qdot.resize(frames, n);
+  out.qddot.resize(frames, n);
+  SimTK::Vector x(frames);
+  for (int r = 0; r < frames; ++r) x[r] = time_[static_cast<std::size_t>(r)];
+
+  auto splineDerivatives = [&](const std::vector<double>& values, const std::string& what,
+                               int order1, int order2, SimTK::Matrix& d1, SimTK::Matrix* d2,
+                               int col) {
+    if (frames < splineDegree + 1)
+      throw Error(source_ + ": " + std::to_string(frames) + " frames are too few to fit the "
+                  "degree-" + std::to_string(splineDegree) + " smoothing spline for '" + what +
+                  "' (need " + std::to_string(splineDegree + 1) +
+                  "); give _speed and _acceleration columns or more frames");
+    SimTK::Vector y(frames);
+    for (int r = 0; r < frames; ++r) y[r] = values[static_cast<std::size_t>(r)];
+    SimTK::SplineFitter<SimTK::Real> fitter =
+        SimTK::SplineFitter<SimTK::Real>::fitFromGCV(splineDegree, x, y);
+    const SimTK::Spline_<SimTK::Real>& spline = fitter.getSpline();
+    for (int r = 0; r < frames; ++r) {
+      d1(r, col) = spline.calcDerivative(order1, x[r]);
+      if (d2) (*d2)(r, col) = spline.calcDerivative(order2, x[r]);
+    }
+  };
+
+  for (int c = 0; c < n; ++c) {
+    const auto& coord = coords[static_cast<std::size_t>(c)];
+    if (!coord.hasScalarQ)
+      throw Error("kinematics: coordinate '" + coord.name + "' of joint '" + coord.joint +
+                  "' is part of a floating joint; only joints with one q per coordinate can be "
+                  "given as columns");
+    auto it = column.find(coord.name);
+    if (it == column.end())
+      throw Error(source_ + ": no column for coordinate '" + coord.name + "'");
+    const double scale = (inDegrees_ && coord.rotational) ? M_PI / 180.0 : 1.0;
+    std::vector<double> q = columns_[it->second];
+    for (double& v : q) v *= scale;
+    for (int r = 0; r < frames; ++r) out.q(r, c) = q[static_cast<std::size_t>(r)];
+
+    auto sp = column.find(coord.name + "_speed");
+    auto ac = column.find(coord.name + "_acceleration");
+    std::vector<double> u;
+    if (sp != column.end()) {
+      u = columns_[sp->second];
+      for (double& v : u) v *= scale;
+      for (int r = 0; r < frames; ++r) out.qdot(r, c) = u[static_cast<std::size_t>(r)];
+    }
+    if (ac != column.end()) {
+      std::vector<double> a = columns_[ac->second];
+      for (int r = 0; r < frames; ++r) out.qddot(r, c) = a[static_cast<std::size_t>(r)] * scale;
+    }
+    if (sp == column.end() && ac == column.end()) {
+      splineDerivatives(q, coord.name, 1, 2, out.qdot, &out.qddot, c);
+      ++out.speedsFromSpline;
+      ++out.accelerationsFromSpline;
+    } else if (sp == column.end()) {
+      splineDerivatives(q, coord.name, 1, 0, out.qdot, nullptr, c);
+      ++out.speedsFromSpline;
+    } else if (ac == column.end()) {
+      splineDerivatives(u, coord.name + "_speed", 1, 0, out.qddot, nullptr, c);
+      ++out.accelerationsFromSpline;
+    }
+  }
+  return out;
+}
+
+}  // namespace emusim

@@ -1,0 +1,142 @@
+// KinematicsTable and StorageTable: CSV in radians and .mot in degrees give the same torques;
+// spline derivatives; storage files round-trip; bad input rejected with file and line.
+#include "TestPaths.h"
+
+#include "emusim/Error.h"
+#include "emusim/humanmodel/InverseDynamicsSolver.h"
+#include "emusim/humanmodel/KinematicsTable.h"
+#include "emusim/humanmodel/StorageTable.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+using emusim::HumanModel;
+using emusim::KinematicsTable;
+using emusim::StorageTable;
+using emusim_test::dataFile;
+
+namespace {
+std::unique_ptr<HumanModel> arm() {
+  emusim::HumanModelOptions o;
+  o.gravity_G = SimTK::Vec3(0, -9.81, 0);
+  return std::make_unique<HumanModel>(
+      emusim::UrdfDescription::readFile(dataFile("two_link_arm.urdf")), o);
+}
+
+SimTK::Matrix torques(const HumanModel& model, const emusim::CoordinateTrajectory& t) {
+  emusim::InverseDynamicsSolver solver(model);
+  const int n = model.getNumCoordinates();
+  SimTK::Matrix out(static_cast<int>(t.time_s.size()), n);
+  for (int r = 0; r < out.nrow(); ++r) {
+    SimTK::Vector q = ~t.q[r], u = ~t.qdot[r], a = ~t.qddot[r];
+    const SimTK::Vector& tau = solver.solve(t.time_s[static_cast<std::size_t>(r)], q, u, a);
+    for (int c = 0; c < n; ++c) out(r, c) = tau[c];
+  }
+  return out;
+}
+
+double maxAbs(const SimTK::Matrix& m) {
+  double x = 0;
+  for (int r = 0; r < m.nrow(); ++r)
+    for (int c = 0; c < m.ncol(); ++c) x = std::max(x, std::abs(m(r, c)));
+  return x;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = std::string("humanmodel_test_") + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_CASE(".mot in degrees and CSV in radians give the same torques") {
+  const auto model = arm();
+  const auto rad = KinematicsTable::readFile(dataFile("two_link_arm_motion_rad.csv"));
+  const auto deg = KinematicsTable::readFile(dataFile("two_link_arm_motion_deg.mot"));
+  CHECK_FALSE(rad.inDegrees());
+  CHECK(deg.inDegrees());
+  const auto tr = rad.toCoordinates(*model);
+  const auto td = deg.toCoordinates(*model);
+  CHECK(tr.speedsFromSpline == 2);
+  CHECK(td.accelerationsFromSpline == 2);
+  // Degrees -> radians costs one rounding per value (17 significant digits in both files).
+  CHECK(maxAbs(tr.q - td.q) < 1e-15);
+  const SimTK::Matrix a = torques(*model, tr), b = torques(*model, td);
+  // The splines see inputs that differ by ~1e-16 rad; torques of order 1 N m agree to 1e-9.
+  CHECK(maxAbs(a - b) < 1e-9);
+}
+
+TEST_CASE("GCV quintic spline derivatives approach the exact ones on a smooth motion") {
+  const auto model = arm();
+  const auto exact = KinematicsTable::readFile(dataFile("two_link_arm_motion.csv"))
+                         .toCoordinates(*model);
+  CHECK(exact.speedsFromSpline == 0);
+  CHECK(exact.accelerationsFromSpline == 0);
+  const auto fitted = KinematicsTable::readFile(dataFile("two_link_arm_motion_rad.csv"))
+                          .toCoordinates(*model);
+  // Interior frames (10 ms sampling of an exact smooth motion, data to 17 digits): the GCV
+  // spline is nearly interpolating; speeds to 1e-6 rad/s, accelerations to 1e-3 rad/s^2
+  // (accelerations peak at 16 rad/s^2).
+  double du = 0, da = 0;
+  for (int r = 10; r < 91; ++r)
+    for (int c = 0; c < 2; ++c) {
+      du = std::max(du, std::abs(fitted.qdot(r, c) - exact.qdot(r, c)));
+      da = std::max(da, std::abs(fitted.qddot(r, c) - exact.qddot(r, c)));
+    }
+  CHECK(du < 1e-6);
+  CHECK(da < 1e-3);
+}
+
+TEST_CASE("kinematics files with missing, unknown or misordered data are rejected") {
+  const auto model = arm();
+  CHECK_THROWS_WITH(KinematicsTable::readFile(dataFile("bad_motion_missing_column.csv"))
+                        .toCoordinates(*model),
+                    Catch::Contains("no column for coordinate 'elbow'"));
+  const std::string unknown =
+      writeTemp("unknown.csv", "time,shoulder,elbow,elbw_speed\n0,0,0,0\n0.1,0,0,0\n");
+  CHECK_THROWS_WITH(KinematicsTable::readFile(unknown).toCoordinates(*model),
+                    Catch::Contains("'elbw_speed' matches no coordinate"));
+  const std::string backwards = writeTemp("backwards.csv", "time,shoulder,elbow\n0,0,0\n0.2,0,0\n0.1,0,0\n");
+  CHECK_THROWS_WITH(KinematicsTable::readFile(backwards), Catch::Contains(":4: time must increase"));
+  const std::string few = writeTemp("few.csv", "time,shoulder,elbow\n0,0,0\n0.1,0,0\n0.2,0,0\n");
+  CHECK_THROWS_WITH(KinematicsTable::readFile(few).toCoordinates(*model),
+                    Catch::Contains("too few") && Catch::Contains("need 6"));
+  CHECK_THROWS_WITH(KinematicsTable::readFile("motion.txt"), Catch::Contains("unknown kinematics format"));
+  for (const auto& p : {unknown, backwards, few}) std::remove(p.c_str());
+}
+
+TEST_CASE("storage file: write then read returns the same numbers to the last bit") {
+  StorageTable t;
+  t.name = "Inverse Dynamics";
+  t.labels = {"time", "a_moment", "b_force"};
+  t.rows = {{0.0, 1.0 / 3.0, -2.5e-17}, {0.01, M_PI, 6.02214076e23}};
+  t.description = {"a free description line"};
+  const std::string path = "humanmodel_test_roundtrip.sto";
+  t.writeFile(path);
+  const StorageTable r = StorageTable::readFile(path);
+  CHECK(r.name == "Inverse Dynamics");
+  CHECK(r.labels == t.labels);
+  CHECK(r.rows == t.rows);  // %.17g round-trips doubles exactly
+  CHECK(r.inDegreesGiven);
+  CHECK_FALSE(r.inDegrees);
+  CHECK(r.description == t.description);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("storage file errors name the file and line") {
+  CHECK_THROWS_WITH(StorageTable::parse("x\nversion=1\ntime\ta\n0\t1\n", "s.sto"),
+                    Catch::Contains("s.sto") && Catch::Contains("endheader"));
+  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\ntime\ta\n0\t1\n0.1\n", "s.sto"),
+                    Catch::Contains("s.sto:5") && Catch::Contains("1 values"));
+  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\ntime\ta\n0\tnan\n", "s.sto"),
+                    Catch::Contains("s.sto:4") && Catch::Contains("'a'"));
+  CHECK_THROWS_WITH(StorageTable::parse("x\nnRows=3\nendheader\ntime\ta\n0\t1\n", "s.sto"),
+                    Catch::Contains("nRows=3"));
+  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\nt\ta\n0\t1\n", "s.sto"),
+                    Catch::Contains("starting with 'time'"));
+  CHECK_THROWS_WITH(StorageTable().writeFile("/nonexistent-dir/x.sto"),
+                    Catch::Contains("/nonexistent-dir/x.sto"));
+}
