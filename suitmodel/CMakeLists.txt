@@ -10,4 +10,10 @@ emusim_add_library(suitmodel
     src/PreisachModel.cpp
     src/TransitionFamily.cpp)
 
+# emusim::suitjoint: the Simbody adapter (SuitJointForce and its reversal event handler).
+emusim_add_library(suitjoint
+  SOURCES src/SuitJointForce.cpp
+  DEPENDS emusim::suitmodel
+  SIMBODY)
+
 emusim_add_tool(hysteresis_trace SOURCES tools/hysteresis_trace.cpp DEPENDS emusim::suitmodel)
