@@ -12,6 +12,12 @@
 #include <new>
 #include <vector>
 
+// Replacing the global allocation functions with malloc/free is legal C++, but GCC 12 flags
+// the pairing (-Wmismatched-new-delete) once both are inlined; it is a false positive here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }
