@@ -1,5 +1,6 @@
-// elbow_hysteresis_test: the thesis's section 4.1 hysteresis test at the EMU elbow, through
-// the Preisach model: start at 35 deg, flex to 74, extend to 45, flex through 64 (t = 60 s,
+// elbow_hysteresis_test: the thesis's section 4.1 hysteresis test at the EMU elbow, run inside
+// Simbody: a forearm on a pin (the elbow) whose angle is prescribed, with the suit joint as a
+// SuitJointForce (history in the State, reversals found by events). Start at 35 deg, flex to 74, extend to 45, flex through 64 (t = 60 s,
 // the instant of the thesis's Figure 4.2) and on past 74 to 90 (wiping out the 74/45 pair),
 // then extend back to 35. Writes, in --output-dir:
 //   elbow_trace.csv        time_s,angle_deg,torque_Nm (every turning point is a sample)
@@ -10,11 +11,13 @@
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/suitmodel/PreisachModel.h"
+#include "emusim/suitmodel/SuitJointForce.h"
 #include "emusim/suitmodel/Units.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -30,6 +33,35 @@ double legAngle_deg(const Leg& leg, double s) {
   return leg.from_deg + (leg.to_deg - leg.from_deg) * 0.5 * (1.0 - std::cos(emusim::kPi * s));
 }
 
+// The legs as a Simbody position-level Motion (exact first and second derivatives).
+class LegMotion : public SimTK::Motion::Custom::Implementation {
+public:
+  explicit LegMotion(std::vector<Leg> legs) : legs_(std::move(legs)) {}
+  Implementation* clone() const override { return new LegMotion(*this); }
+  SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
+  void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override { q[0] = eval(s.getTime(), 0); }
+  void calcPrescribedPositionDot(const SimTK::State& s, int, SimTK::Real* q) const override { q[0] = eval(s.getTime(), 1); }
+  void calcPrescribedPositionDotDot(const SimTK::State& s, int, SimTK::Real* q) const override { q[0] = eval(s.getTime(), 2); }
+
+private:
+  // Angle (rad) or its time derivatives on the leg that contains t; constant after the last.
+  double eval(double t, int derivative) const {
+    double t0 = 0;
+    for (const Leg& leg : legs_) {
+      if (t <= t0 + leg.duration_s || &leg == &legs_.back()) {
+        const double s = std::min((t - t0) / leg.duration_s, 1.0), w = emusim::kPi / leg.duration_s;
+        const double amp = 0.5 * (leg.to_deg - leg.from_deg) * emusim::kRadPerDeg;
+        if (derivative == 0) return legAngle_deg(leg, s) * emusim::kRadPerDeg;
+        if (derivative == 1) return amp * w * std::sin(emusim::kPi * s);
+        return amp * w * w * std::cos(emusim::kPi * s);
+      }
+      t0 += leg.duration_s;
+    }
+    return 0;
+  }
+  std::vector<Leg> legs_;
+};
+
 std::vector<Leg> thesisMotion() {
   // Third leg 45 -> 90 timed so that it passes 64 deg at t = 60 s, as in Figure 4.2.
   const double s64 = std::acos(1.0 - 2.0 * (64.0 - 45.0) / (90.0 - 45.0)) / emusim::kPi;
@@ -40,14 +72,15 @@ std::vector<Leg> thesisMotion() {
 
 int main(int argc, char** argv) {
   try {
-    std::string dir = "elbow_hysteresis_test_output";
+    std::string dir = "elbow_hysteresis_test_output", tracePath;
     emusim::SurfaceOptions surface;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--output-dir" && i + 1 < argc) dir = argv[++i];
+      else if (a == "--output" && i + 1 < argc) tracePath = argv[++i];
       else if (a == "--smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
       else if (a == "--help") {
-        std::cout << "usage: elbow_hysteresis_test [--output-dir DIR] [--smooth]\n";
+        std::cout << "usage: elbow_hysteresis_test [--output-dir DIR] [--output TRACE.csv] [--smooth]\n";
         return 0;
       } else throw emusim::Error("unknown option '" + a + "' (see --help)");
     }
@@ -57,41 +90,73 @@ int main(int argc, char** argv) {
       throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
 
     const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
-    const emusim::PreisachModel model = emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface);
+    const auto model = std::make_shared<const emusim::PreisachModel>(
+        emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface));
     const std::vector<Leg> legs = thesisMotion();
     const double sample_s = 0.1;
 
-    emusim::PreisachHistory history =
-        model.makeHistory(emusim::InitialBranch::Ascending, legs.front().from_deg * emusim::kRadPerDeg);
+    // Minimal arm: forearm+hand (de Leva, data-sources.md 2.2 [D]: 1.672 kg, CM 0.1825 m from
+    // the elbow, 0.0225 kg m^2) on a pin about z; the upper arm is ground. The inertia does not
+    // affect the suit torque (the angle is prescribed); it makes the system a real arm.
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    const SimTK::Vec3 com(0.1825, 0, 0);
+    SimTK::Body::Rigid forearm(SimTK::MassProperties(1.672, com, SimTK::UnitInertia(0.0011, 0.01346, 0.01346).shiftFromCentroid(-com)));
+    SimTK::MobilizedBody::Pin elbow(matter.Ground(), SimTK::Transform(), forearm, SimTK::Transform());
+    SimTK::Motion::Custom(elbow, new LegMotion(legs));
+    emusim::SuitJoint joint;
+    joint.name = "elbow";
+    joint.model = model;
+    joint.initialBranch = emusim::InitialBranch::Ascending;
+    const emusim::SuitJointForce& suit = emusim::SuitJointForce::addTo(system, forces, elbow, 0, joint);
+    system.realizeTopology();
+    SimTK::State state = system.getDefaultState();
+    system.realize(state, SimTK::Stage::Position);
+    suit.initializeHistory(state);
+    SimTK::RungeKuttaMersonIntegrator integrator(system);
+    integrator.setAccuracy(1e-9);
+    integrator.setMaximumStepSize(sample_s);
+    SimTK::TimeStepper stepper(system, integrator);
+    stepper.initialize(state);
+
     std::string trace = "time_s,angle_deg,torque_Nm\n";
     std::string interface60;
-    double t0 = 0.0;
-    std::cout << "elbow hysteresis test (" << loopFile << ")\n";
-    for (std::size_t l = 0; l < legs.size(); ++l) {
-      const Leg& leg = legs[l];
-      const int steps = static_cast<int>(std::ceil(leg.duration_s / sample_s));
-      for (int k = (l == 0 ? 0 : 1); k <= steps; ++k) {
-        const double s = static_cast<double>(k) / steps, t = t0 + s * leg.duration_s;
-        const double angle_deg = legAngle_deg(leg, s);
-        const double torque = model.advance(history, angle_deg * emusim::kRadPerDeg);
-        trace += emusim::formatFullPrecision(t) + "," + emusim::formatFullPrecision(angle_deg) + "," +
-                 emusim::formatFullPrecision(torque) + "\n";
-        if (interface60.empty() && t >= 60.0) {
-          interface60 = "index,turning_point_deg,torque_Nm,current_angle_deg,time_s\n";
-          for (std::size_t p = 0; p < history.size(); ++p)
-            interface60 += std::to_string(p) + "," +
-                           emusim::formatFullPrecision(history.turningPoints_rad()[p] * emusim::kDegPerRad) + "," +
-                           emusim::formatFullPrecision(history.turningTorques_Nm()[p]) + "," +
-                           emusim::formatFullPrecision(angle_deg) + "," + emusim::formatFullPrecision(t) + "\n";
-        }
+    auto record = [&](const SimTK::State& s) {
+      system.realize(s, SimTK::Stage::Velocity);
+      const double angle_deg = suit.getAngle_rad(s) * emusim::kDegPerRad;
+      trace += emusim::formatFullPrecision(s.getTime()) + "," + emusim::formatFullPrecision(angle_deg) + "," +
+               emusim::formatFullPrecision(suit.getSuitTorque_Nm(s)) + "\n";
+      if (interface60.empty() && s.getTime() >= 60.0) {
+        const emusim::PreisachHistory h = suit.getCurrentHistory(s);
+        interface60 = "index,turning_point_deg,torque_Nm,current_angle_deg,time_s\n";
+        for (std::size_t p = 0; p < h.size(); ++p)
+          interface60 += std::to_string(p) + "," + emusim::formatFullPrecision(h.turningPoints_rad()[p] * emusim::kDegPerRad) +
+                         "," + emusim::formatFullPrecision(h.turningTorques_Nm()[p]) + "," +
+                         emusim::formatFullPrecision(angle_deg) + "," + emusim::formatFullPrecision(s.getTime()) + "\n";
       }
-      std::printf("  t = %6.2f s  %5.1f -> %5.1f deg  torque at end %8.4f N m  (%zu turning points)\n",
-                  t0 + leg.duration_s, leg.from_deg, leg.to_deg, model.torque_Nm(history, leg.to_deg * emusim::kRadPerDeg),
-                  history.size());
+    };
+    record(stepper.getState());
+    double t0 = 0.0;
+    std::cout << "elbow hysteresis test in Simbody (" << loopFile << ")\n";
+    for (const Leg& leg : legs) {
+      // Uniform samples within each leg, so every turning point (leg end) is a sample.
+      const int steps = static_cast<int>(std::ceil(leg.duration_s / sample_s));
+      for (int k = 1; k <= steps; ++k) {
+        stepper.stepTo(k == steps ? t0 + leg.duration_s : t0 + leg.duration_s * k / steps);
+        record(stepper.getState());
+      }
       t0 += leg.duration_s;
+      const SimTK::State& s = stepper.getState();
+      std::printf("  t = %6.2f s  %5.1f -> %5.1f deg  suit torque %8.4f N m  turning points %zu  absorbed %.4f J\n",
+                  s.getTime(), leg.from_deg, leg.to_deg, suit.getSuitTorque_Nm(s), suit.getCurrentHistory(s).size(),
+                  suit.getAbsorbedWork_J(s));
     }
+    const SimTK::State& last = stepper.getState();
+    std::printf("  work done on the suit: hysteresis %.4f J + damping %.4f J (c = %.1f N m s/rad)\n",
+                suit.getHysteresisWork_J(last), suit.getDampingWork_J(last), joint.damping_NmsPerRad);
 
-    const emusim::EverettSurface& s = model.surface();
+    const emusim::EverettSurface& s = model->surface();
     std::string everett = "alpha_deg,beta_deg,everett_Nm\n";
     const int lo = static_cast<int>(std::round(s.minAngle_rad() * emusim::kDegPerRad));
     const int hi = static_cast<int>(std::round(s.maxAngle_rad() * emusim::kDegPerRad));
@@ -100,7 +165,7 @@ int main(int argc, char** argv) {
         everett += std::to_string(a) + "," + std::to_string(b) + "," +
                    emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
 
-    emusim::writeFileAtomically(dir + "/elbow_trace.csv", trace);
+    emusim::writeFileAtomically(tracePath.empty() ? dir + "/elbow_trace.csv" : tracePath, trace);
     emusim::writeFileAtomically(dir + "/everett_surface.csv", everett);
     emusim::writeFileAtomically(dir + "/interface_t60.csv", interface60);
     std::cout << "wrote " << dir << "/elbow_trace.csv, everett_surface.csv, interface_t60.csv\n";

@@ -38,6 +38,12 @@ const PreisachHistory& SuitJointForce::getHistory(const SimTK::State& state) con
   return SimTK::Value<PreisachHistory>::downcast(forces_.getDiscreteVariable(state, historyIndex_)).get();
 }
 
+PreisachHistory SuitJointForce::getCurrentHistory(const SimTK::State& state) const {
+  PreisachHistory h = getHistory(state);
+  joint_.model->advance(h, getAngle_rad(state));  // same direction: only wipes
+  return h;
+}
+
 void SuitJointForce::setHistory(SimTK::State& state, const PreisachHistory& history) const {
   SimTK::Value<PreisachHistory>::updDowncast(forces_.updDiscreteVariable(state, historyIndex_)).upd() = history;
 }

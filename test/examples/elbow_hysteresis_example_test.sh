@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the elbow_hysteresis_test example, checks its files, cross-checks its torques against
-# hysteresis_trace on the same angles (a second program path through the model) to 1e-12 N m,
+# hysteresis_trace on the same angles (the standalone model, no Simbody) to 1e-6 N m,
 # and draws its figures.
 # usage: elbow_hysteresis_example_test.sh EXAMPLE TOOL PLOT_SCRIPT SCRATCH_DIR
 set -euo pipefail
@@ -12,12 +12,14 @@ for f in elbow_trace.csv everett_surface.csv interface_t60.csv; do
 done
 [[ "$(head -1 "$dir/elbow_trace.csv")" == "time_s,angle_deg,torque_Nm" ]]
 # The Figure 4.2 instant: history min angle, 74, 45 with the input rising through ~64 deg.
-[[ "$(cut -d, -f2 "$dir/interface_t60.csv" | tr '\n' ' ')" == "turning_point_deg 0 74 45 " ]]
+awk -F, 'NR == 1 { next } { tp[NR - 2] = $2; n++ }
+  END { ok = n == 3 && tp[0] == 0 && (tp[1] - 74) ^ 2 < 1e-12 && (tp[2] - 45) ^ 2 < 1e-12
+        if (!ok) print "FAIL: interface at t = 60 s is not (0, 74, 45) deg"; exit !ok }' "$dir/interface_t60.csv"
 "$tool" --joint elbow --initial ascending --input "$dir/elbow_trace.csv" --output "$dir/retrace.csv"
 paste -d, "$dir/elbow_trace.csv" "$dir/retrace.csv" | awk -F, 'NR > 1 {
     d = $3 - $5; if (d < 0) d = -d; if (d > max) max = d; if ($2 != $4) bad = 1 }
-  END { printf "max |example - hysteresis_trace| = %.3g N m over %d rows\n", max, NR - 1;
-        exit (bad || max > 1e-12) }'
+  END { printf "max |Simbody run - hysteresis_trace| = %.3g N m over %d rows\n", max, NR - 1;
+        exit (bad || max > 1e-6) }'
 /usr/bin/python3 "$plot" "$dir"
 for f in figure_4_1_elbow_hysteresis.png figure_4_2_everett_surface.png; do
   [[ "$(head -c 4 "$dir/$f" | tail -c 3)" == "PNG" ]] || { echo "FAIL: $f is not a PNG"; exit 1; }

@@ -32,7 +32,12 @@ public:
   // after setting the initial q (a joint starting at rest fires no event of its own).
   void initializeHistory(SimTK::State& state) const;
   void setHistory(SimTK::State& state, const PreisachHistory& history) const;
+  // The stored history: as of the last reversal. Extrema the angle has passed since then are
+  // still listed (evaluation skips them; the next reversal erases them).
   const PreisachHistory& getHistory(const SimTK::State& state) const;
+  // The history as it stands at the current angle, dominated extrema wiped (a copy; needs
+  // Stage::Position).
+  PreisachHistory getCurrentHistory(const SimTK::State& state) const;
 
   double getAngle_rad(const SimTK::State& state) const;           // needs Stage::Position
   double getAngleRate_radPerS(const SimTK::State& state) const;   // needs Stage::Velocity
