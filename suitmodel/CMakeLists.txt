@@ -8,6 +8,7 @@ emusim_add_library(suitmodel
     src/ModelFiles.cpp
     src/MonotoneCubic.cpp
     src/PreisachModel.cpp
+    src/SuitDefinition.cpp
     src/TransitionFamily.cpp)
 
 # emusim::suitjoint: the Simbody adapter (SuitJointForce and its reversal event handler).

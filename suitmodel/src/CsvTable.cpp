@@ -70,21 +70,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName)
       throw Error(sourceName + ":" + std::to_string(lineNo) + ": expected " +
                   std::to_string(table.header_.size()) + " fields (as in the header), found " +
                   std::to_string(fields.size()));
-    std::vector<double> values(fields.size());
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      const std::string& f = fields[i];
-      char* end = nullptr;
-      errno = 0;
-      const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
-      if (f.empty() || end != f.c_str() + f.size() || errno == ERANGE)
-        throw Error(sourceName + ":" + std::to_string(lineNo) + ": column '" + table.header_[i] +
-                    "': '" + f + "' is not a number");
-      if (!std::isfinite(v))
-        throw Error(sourceName + ":" + std::to_string(lineNo) + ": column '" + table.header_[i] +
-                    "': value '" + f + "' is not finite");
-      values[i] = v;
-    }
-    table.rows_.push_back(std::move(values));
+    table.rows_.push_back(std::move(fields));
     table.lines_.push_back(lineNo);
   }
   if (table.header_.empty()) throw Error(sourceName + ": no header line (file is empty?)");
@@ -106,9 +92,27 @@ std::size_t CsvTable::columnIndex(const std::string& name) const {
   throw Error(sourceName_ + ": missing column '" + name + "' (columns are: " + have + ")");
 }
 
+double CsvTable::value(std::size_t row, std::size_t col) const {
+  const std::string& f = rows_[row][col];
+  const std::string where = sourceName_ + ":" + std::to_string(lines_[row]) + ": column '" + header_[col] + "': ";
+  char* end = nullptr;
+  errno = 0;
+  const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
+  if (f.empty() || end != f.c_str() + f.size() || errno == ERANGE) throw Error(where + "'" + f + "' is not a number");
+  if (!std::isfinite(v)) throw Error(where + "value '" + f + "' is not finite");
+  return v;
+}
+
 std::vector<double> CsvTable::column(const std::string& name) const {
   const std::size_t c = columnIndex(name);
   std::vector<double> out(rows_.size());
+  for (std::size_t r = 0; r < rows_.size(); ++r) out[r] = value(r, c);
+  return out;
+}
+
+std::vector<std::string> CsvTable::textColumn(const std::string& name) const {
+  const std::size_t c = columnIndex(name);
+  std::vector<std::string> out(rows_.size());
   for (std::size_t r = 0; r < rows_.size(); ++r) out[r] = rows_[r][c];
   return out;
 }

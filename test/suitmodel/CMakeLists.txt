@@ -7,6 +7,7 @@ emusim_add_test(suitmodel_tests
     everett_surface_test.cpp
     preisach_model_test.cpp
     preisach_reference_test.cpp
+    suit_definition_test.cpp
   DEPENDS emusim::suitmodel)
 
 add_test(NAME suitmodel.hysteresis_trace_cli

@@ -18,14 +18,17 @@ TEST_CASE("CsvTable reads comments, header and numbers with their line numbers")
 
 TEST_CASE("CsvTable rejects malformed input naming the source, line and column") {
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2\n3\n", "f.csv"), Contains("f.csv:3") && Contains("expected 2 fields"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,x2\n", "f.csv"),
-                    Contains("f.csv:2") && Contains("column 'b'") && Contains("not a number"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,nan\n", "f.csv"), Contains("f.csv:2") && Contains("not finite"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,inf\n", "f.csv"), Contains("not finite"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2\n1,x2\n", "f.csv").column("b"),
+                    Contains("f.csv:3") && Contains("column 'b'") && Contains("not a number"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,nan\n", "f.csv").column("b"), Contains("f.csv:2") && Contains("not finite"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,inf\n", "f.csv").column("b"), Contains("not finite"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,1e999\n", "f.csv").column("b"), Contains("not a number"));
   CHECK_THROWS_WITH(CsvTable::parse("a,a\n1,2\n", "f.csv"), Contains("duplicate column 'a'"));
   CHECK_THROWS_WITH(CsvTable::parse("# only a comment\n", "f.csv"), Contains("no header"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n", "f.csv"), Contains("no data rows"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\n", "f.csv"), Contains("column 'b'"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\n", "f.csv").column("b"), Contains("column 'b'"));
+  // Text columns are kept as written.
+  CHECK(CsvTable::parse("name,x\nelbow,1\n", "f.csv").textColumn("name") == std::vector<std::string>{"elbow"});
 }
 
 TEST_CASE("CsvTable reports a missing column and an unreadable file") {

@@ -1,7 +1,8 @@
 #pragma once
-// A small numeric CSV reader for emusim's data files: leading '#' lines are provenance
-// comments (kept), the first other line is the header, every later line holds numbers.
-// Errors name the file, the line and the offending field.
+// A small CSV reader for emusim's data files: leading '#' lines are provenance comments
+// (kept), the first other line is the header, every later line is a row of fields. Fields
+// are converted to numbers when a numeric column is asked for. Errors name the file, the
+// line and the offending field.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@ namespace emusim {
 class CsvTable {
 public:
   // Reads and parses `path`; throws emusim::Error if it is unreadable or malformed
-  // (ragged row, non-numeric or non-finite field, empty table).
+  // (ragged row, unnamed or duplicate column, empty table).
   static CsvTable readFile(const std::string& path);
   // Parses CSV text; `sourceName` is used in error messages in place of a file name.
   static CsvTable parse(const std::string& text, const std::string& sourceName);
@@ -24,9 +25,13 @@ public:
   bool hasColumn(const std::string& name) const;
   // Index of a column; throws emusim::Error naming the file and the columns it has.
   std::size_t columnIndex(const std::string& name) const;
-  // All values of one column, in row order.
+  // All values of one numeric column, in row order; throws emusim::Error naming the line of a
+  // field that is not a finite number.
   std::vector<double> column(const std::string& name) const;
-  double value(std::size_t row, std::size_t col) const { return rows_[row][col]; }
+  double value(std::size_t row, std::size_t col) const;
+  // The raw text of one column, in row order.
+  std::vector<std::string> textColumn(const std::string& name) const;
+  const std::string& text(std::size_t row, std::size_t col) const { return rows_[row][col]; }
   // 1-based line number of a data row in the source, for error messages.
   std::size_t lineOfRow(std::size_t row) const { return lines_[row]; }
 
@@ -34,7 +39,7 @@ private:
   std::string sourceName_;
   std::vector<std::string> comments_;
   std::vector<std::string> header_;
-  std::vector<std::vector<double>> rows_;
+  std::vector<std::vector<std::string>> rows_;
   std::vector<std::size_t> lines_;
 };
 

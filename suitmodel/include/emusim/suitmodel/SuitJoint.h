@@ -10,6 +10,7 @@ namespace emusim {
 
 struct SuitJoint {
   std::string name;                           // e.g. "r_elbow" (used in messages and reports)
+  std::string coordinate;                     // joint coordinate it acts on, e.g. "r_elbow_flexion"
   std::shared_ptr<const PreisachModel> model; // shared, immutable
   // Suit angle theta = sign * q + offset_rad, q the coordinate (rad); sign is +1 or -1.
   double sign = 1.0;
