@@ -1,6 +1,7 @@
 #include "emusim/suitmodel/EverettSurface.h"
 
 #include "emusim/Error.h"
+#include "AngleGrid.h"
 #include "emusim/suitmodel/MonotoneCubic.h"
 #include "emusim/suitmodel/Units.h"
 
@@ -11,14 +12,6 @@
 namespace emusim {
 namespace {
 
-std::vector<double> gridNodes(double lo, double hi, double spacing) {
-  std::vector<double> nodes;
-  const double n = std::floor((hi - lo) / spacing + 1e-9);
-  for (int i = 0; i <= static_cast<int>(n); ++i) nodes.push_back(lo + i * spacing);
-  if (hi - nodes.back() > 1e-9 * spacing) nodes.push_back(hi);
-  else nodes.back() = hi;
-  return nodes;
-}
 
 // Torque on a reversal curve at angle b, linear between its samples (keeps the curves'
 // ordering, hence the validity rule, exactly as the data have it).
@@ -31,12 +24,6 @@ double curveTorque_Nm(const ReversalCurve& c, double b) {
   return c.torque_Nm[k] + t * (c.torque_Nm[k + 1] - c.torque_Nm[k]);
 }
 
-std::string deg(double rad) {
-  std::ostringstream s;
-  s.precision(6);
-  s << rad * kDegPerRad;
-  return s.str();
-}
 
 // Cubic on [0, h] from end values v0, v1 and end slopes d0, d1: monomial coefficients c0..c3.
 std::array<std::array<double, 4>, 4> hermiteToMonomial(double h) {
@@ -59,7 +46,7 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
   s.negativeSaturation_Nm_ = family.negativeSaturation_Nm();
   s.smooth_ = options.interpolation == SurfaceInterpolation::SmoothMonotone;
   const double spacing = options.nodeSpacing_deg * kRadPerDeg;
-  s.node_rad_ = gridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing);
+  s.node_rad_ = detail::uniformGridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing);
   if (s.node_rad_.size() < 2) throw Error(s.name_ + ": node spacing larger than the angle range");
   s.inverseSpacing_ = 1.0 / spacing;
   s.cellsPerSide_ = s.node_rad_.size() - 1;
@@ -96,8 +83,8 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
     for (std::size_t j = 0; j < i; ++j) {
       const double e = s.nodeValue_Nm(i, j);
       if (e < -tol)
-        throw Error(s.name_ + ": invalid reversal-curve family: the curve from " + deg(s.node_rad_[i]) +
-                    " deg rises above the increasing branch at " + deg(s.node_rad_[j]) +
+        throw Error(s.name_ + ": invalid reversal-curve family: the curve from " + detail::degreesText(s.node_rad_[i]) +
+                    " deg rises above the increasing branch at " + detail::degreesText(s.node_rad_[j]) +
                     " deg (E = " + std::to_string(e) + " N m < 0)");
       if (i + 1 < n) {
         const double mixed = s.nodeValue_Nm(i + 1, j + 1) - s.nodeValue_Nm(i + 1, j) -
@@ -106,8 +93,8 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
         if (j + 1 <= i && mixed < -tol)
           throw Error(s.name_ + ": invalid reversal-curve family: negative Preisach density "
                       "(validity rule of thesis eq. 3.11) in the cell alpha " +
-                      deg(s.node_rad_[i]) + ".." + deg(s.node_rad_[i + 1]) + " deg, beta " +
-                      deg(s.node_rad_[j]) + ".." + deg(s.node_rad_[j + 1]) +
+                      detail::degreesText(s.node_rad_[i]) + ".." + detail::degreesText(s.node_rad_[i + 1]) + " deg, beta " +
+                      detail::degreesText(s.node_rad_[j]) + ".." + detail::degreesText(s.node_rad_[j + 1]) +
                       " deg: mixed difference " + std::to_string(mixed) + " N m; curves reversing "
                       "at higher angles must be flatter there");
       }

@@ -1,6 +1,7 @@
 #include "emusim/suitmodel/TransitionFamily.h"
 
 #include "emusim/Error.h"
+#include "AngleGrid.h"
 #include "emusim/suitmodel/CsvTable.h"
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/Units.h"
@@ -13,28 +14,12 @@
 namespace emusim {
 namespace {
 
-// Angles of a uniform grid from lo to hi with the given spacing; the last interval may be
-// shorter so that hi is always a node.
-std::vector<double> gridNodes(double lo, double hi, double spacing) {
-  std::vector<double> nodes;
-  const double n = std::floor((hi - lo) / spacing + 1e-9);
-  for (int i = 0; i <= static_cast<int>(n); ++i) nodes.push_back(lo + i * spacing);
-  if (hi - nodes.back() > 1e-9 * spacing) nodes.push_back(hi);
-  else nodes.back() = hi;
-  return nodes;
-}
 
-std::string deg(double rad) {
-  std::ostringstream s;
-  s.precision(8);
-  s << rad * kDegPerRad;
-  return s.str();
-}
 
 ReversalCurve majorDecreasingBranch(const MajorLoop& loop, double spacing_rad) {
   ReversalCurve c;
   c.reversal_rad = loop.maxAngle_rad();
-  c.angle_rad = gridNodes(loop.minAngle_rad(), loop.maxAngle_rad(), spacing_rad);
+  c.angle_rad = detail::uniformGridNodes(loop.minAngle_rad(), loop.maxAngle_rad(), spacing_rad);
   for (double a : c.angle_rad) c.torque_Nm.push_back(loop.decreasingTorque_Nm(a));
   return c;
 }
@@ -47,14 +32,14 @@ std::vector<ReversalCurve> powerLawCurves(const MajorLoop& loop, const FamilyOpt
     throw Error("family options: curveSpacing_deg must be > 0");
   const double lo = loop.minAngle_rad();
   const std::vector<double> nodes =
-      gridNodes(lo, loop.maxAngle_rad(), o.curveSpacing_deg * kRadPerDeg);
+      detail::uniformGridNodes(lo, loop.maxAngle_rad(), o.curveSpacing_deg * kRadPerDeg);
   std::vector<ReversalCurve> curves;
   for (std::size_t k = 1; k < nodes.size(); ++k) {
     const double reversal = nodes[k];
     const double width = loop.increasingTorque_Nm(reversal) - loop.decreasingTorque_Nm(reversal);
     if (width < -1e-12)
       throw Error(loop.name() + ": the interpolated increasing branch falls below the decreasing "
-                  "branch at " + deg(reversal) + " deg (width " + std::to_string(width) + " N m)");
+                  "branch at " + detail::degreesText(reversal) + " deg (width " + std::to_string(width) + " N m)");
     ReversalCurve c;
     c.reversal_rad = reversal;
     for (std::size_t j = 0; j <= k; ++j) {
@@ -128,7 +113,7 @@ std::vector<ReversalCurve> thesisCurves(const MajorLoop& loop, const FamilyOptio
   if (breakCurve > 0)
     throw Error(loop.name() + ": thesis construction: curve " + std::to_string(breakCurve) +
                 " of " + std::to_string(n) + " does not reach the increasing branch before " +
-                deg(hi) + " deg (raise risetime or lower curveCount)");
+                detail::degreesText(hi) + " deg (raise risetime or lower curveCount)");
   return done;
 }
 
@@ -155,22 +140,22 @@ TransitionFamily TransitionFamily::fromCurves(const std::string& name,
   const double lo = curves.front().angle_rad.empty() ? 0.0 : curves.front().angle_rad.front();
   for (std::size_t k = 0; k < curves.size(); ++k) {
     ReversalCurve& c = curves[k];
-    const std::string id = name + ": curve reversing at " + deg(c.reversal_rad) + " deg";
+    const std::string id = name + ": curve reversing at " + detail::degreesText(c.reversal_rad) + " deg";
     if (c.angle_rad.size() < 2 || c.angle_rad.size() != c.torque_Nm.size())
       throw Error(id + ": needs at least 2 points with one torque per angle");
     for (std::size_t j = 0; j < c.angle_rad.size(); ++j) {
       if (!std::isfinite(c.angle_rad[j]) || !std::isfinite(c.torque_Nm[j]))
         throw Error(id + ": non-finite value at point " + std::to_string(j + 1));
       if (j > 0 && !(c.angle_rad[j] > c.angle_rad[j - 1]))
-        throw Error(id + ": angles must increase strictly, found " + deg(c.angle_rad[j]) +
-                    " deg after " + deg(c.angle_rad[j - 1]) + " deg");
+        throw Error(id + ": angles must increase strictly, found " + detail::degreesText(c.angle_rad[j]) +
+                    " deg after " + detail::degreesText(c.angle_rad[j - 1]) + " deg");
     }
     if (std::abs(c.angle_rad.back() - c.reversal_rad) > 1e-9)
       throw Error(id + ": the curve must start at its reversal angle, its largest angle is " +
-                  deg(c.angle_rad.back()) + " deg");
+                  detail::degreesText(c.angle_rad.back()) + " deg");
     if (std::abs(c.angle_rad.front() - lo) > 1e-9)
-      throw Error(id + ": the curve must reach down to the family's minimum angle " + deg(lo) +
-                  " deg, it stops at " + deg(c.angle_rad.front()) + " deg");
+      throw Error(id + ": the curve must reach down to the family's minimum angle " + detail::degreesText(lo) +
+                  " deg, it stops at " + detail::degreesText(c.angle_rad.front()) + " deg");
     c.angle_rad.back() = c.reversal_rad;
     c.angle_rad.front() = lo;
     if (k > 0 && !(c.reversal_rad > curves[k - 1].reversal_rad))
