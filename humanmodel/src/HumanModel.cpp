@@ -3,7 +3,9 @@
 #include "emusim/Error.h"
 #include "emusim/humanmodel/PassiveJointForce.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <set>
 #include <fstream>
 
 namespace emusim {
@@ -29,6 +31,42 @@ SimTK::MassProperties toMassProperties(const UrdfLink& link) {
   return SimTK::MassProperties(in.mass_kg, com_L, I_C_L.shiftFromMassCenter(-com_L, in.mass_kg));
 }
 
+SimTK::UnitVec3 axisOf(const UrdfJoint& j) {
+  return SimTK::UnitVec3(SimTK::Vec3(j.axis[0], j.axis[1], j.axis[2]));
+}
+
+bool isIdentity(const UrdfPose& p) {
+  return p.p_m[0] == 0 && p.p_m[1] == 0 && p.p_m[2] == 0 && std::abs(p.quaternion_wxyz[0]) == 1;
+}
+
+bool isMassless(const UrdfLink& l) { return !l.hasInertial || l.inertial.mass_kg == 0; }
+
+bool isRevolute(const UrdfJoint& j) {
+  return j.type == UrdfJointType::Revolute || j.type == UrdfJointType::Continuous;
+}
+
+// j, and the two revolutes after it, if they form a 3-dof joint that a Gimbal represents
+// exactly: the two links between them massless with one child joint each, the later joints at
+// the same point (identity origin), the axes orthonormal and right-handed.
+std::vector<const UrdfJoint*> findRevoluteTriple(const UrdfDescription& d, const UrdfJoint& j) {
+  if (!isRevolute(j)) return {};
+  std::vector<const UrdfJoint*> out{&j};
+  const UrdfJoint* cur = &j;
+  for (int k = 0; k < 2; ++k) {
+    const UrdfLink& mid = d.link(cur->childLink);
+    if (!isMassless(mid) || mid.childJoints.size() != 1) return {};
+    const UrdfJoint& next = d.joint(mid.childJoints[0]);
+    if (!isRevolute(next) || !isIdentity(next.X_PJ)) return {};
+    out.push_back(&next);
+    cur = &next;
+  }
+  const SimTK::Vec3 a = axisOf(*out[0]), b = axisOf(*out[1]), c = axisOf(*out[2]);
+  const double tol = 1e-12;
+  if (std::abs(~a * b) > tol || std::abs(~b * c) > tol || std::abs(~a * c) > tol) return {};
+  if ((SimTK::cross(a, b) - c).norm() > 1e-9) return {};  // left-handed: keep the three pins
+  return out;
+}
+
 bool fileExists(const std::string& path) {
   std::ifstream f(path);
   return static_cast<bool>(f);
@@ -48,15 +86,35 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
                                Transform());
   bodies_[root.name] = rootBody.getMobilizedBodyIndex();
 
+  std::set<std::string> consumed;  // joints merged into a Gimbal with the joint before them
   for (const UrdfJoint& j : description_.joints()) {
-    const UrdfLink& child = description_.link(j.childLink);
+    if (consumed.count(j.name)) continue;
+    std::vector<const UrdfJoint*> triple;
+    if (options.mergeRevoluteTriples) triple = findRevoluteTriple(description_, j);
+    const UrdfJoint& last = triple.empty() ? j : *triple[2];
+    const UrdfLink& child = description_.link(last.childLink);
     MobilizedBody& parent = matter_.updMobilizedBody(bodies_.at(j.parentLink));
     const Body::Rigid body(toMassProperties(child));
     const Transform X_PJ = toTransform(j.X_PJ);
     const UnitVec3 axis(Vec3(j.axis[0], j.axis[1], j.axis[2]));
     MobilizedBodyIndex index;
     std::vector<std::pair<std::string, bool>> mobilities;  // (name, rotational)
-    switch (j.type) {
+    std::vector<const UrdfJoint*> sources;                  // joint of each mobility
+    if (!triple.empty()) {
+      // Gimbal: body-fixed x, y, z rotations of F; map them onto the three URDF axes.
+      Mat33 columns;
+      columns.col(0) = Vec3(axisOf(*triple[0]));
+      columns.col(1) = Vec3(axisOf(*triple[1]));
+      columns.col(2) = Vec3(axisOf(*triple[2]));
+      const Rotation R_JF(columns);  // closest rotation; exact for orthonormal axes
+      MobilizedBody::Gimbal gimbal(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+      index = gimbal.getMobilizedBodyIndex();
+      for (const UrdfJoint* t : triple) {
+        mobilities.emplace_back(t->name, true);
+        sources.push_back(t);
+        consumed.insert(t->name);
+      }
+    } else switch (j.type) {
       case UrdfJointType::Revolute:
       case UrdfJointType::Continuous: {
         const Rotation R_JF(axis, ZAxis);  // pin axis z of F and M = URDF axis
@@ -96,15 +154,17 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     for (std::size_t i = 0; i < mobilities.size(); ++i) {
       Coordinate c;
       c.name = mobilities[i].first;
-      c.joint = j.name;
+      const UrdfJoint& srcJoint = sources.empty() ? j : *sources[i];
+      c.joint = srcJoint.name;
       c.mobod = index;
       c.indexInMobilizer = static_cast<int>(i);
       c.rotational = mobilities[i].second;
       c.hasScalarQ = !(j.type == UrdfJointType::Floating);
-      if (mobilities.size() == 1 && j.hasLimits && j.type != UrdfJointType::Continuous) {
+      if ((mobilities.size() == 1 || !sources.empty()) && srcJoint.hasLimits &&
+          srcJoint.type != UrdfJointType::Continuous) {
         c.hasLimits = true;
-        c.lower = j.lower;
-        c.upper = j.upper;
+        c.lower = srcJoint.lower;
+        c.upper = srcJoint.upper;
       }
       if (coordinateIndex_.count(c.name))
         throw Error(src + ": coordinate name '" + c.name + "' is used twice");
@@ -113,20 +173,38 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     }
   }
 
-  // EMU components: one body per component, frame at its centre of mass, welded to its link.
+  // EMU components: the components riding on one link are combined (parallel-axis theorem)
+  // into one rigid body welded to that link, frame = link frame. Dynamically identical to one
+  // welded body per component, with fewer bodies to realize.
   if (options.suit) {
+    std::vector<std::string> order;
+    std::map<std::string, std::pair<double, std::pair<Vec3, Inertia>>> perLink;  // m, (m*com, I_Lo)
     for (const EmuComponent& c : options.suit->components()) {
-      auto it = bodies_.find(c.link);
-      if (it == bodies_.end())
+      if (!bodies_.count(c.link))
         throw Error(options.suit->sourceName() + ": component '" + c.name + "' rides on link '" +
                     c.link + "', which " + src + " does not have");
       const auto& I = c.inertia_kgm2;
-      const MassProperties mp(c.mass_kg, Vec3(0),
-                              Inertia(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5])));
-      MobilizedBody::Weld weld(matter_.updMobilizedBody(it->second),
-                               Transform(Vec3(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2])),
+      const Vec3 com_L(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2]);
+      const Inertia I_C(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
+      const Inertia I_Lo = I_C.shiftFromMassCenter(-com_L, c.mass_kg);
+      auto it = perLink.find(c.link);
+      if (it == perLink.end()) {
+        order.push_back(c.link);
+        perLink[c.link] = {c.mass_kg, {c.mass_kg * com_L, I_Lo}};
+      } else {
+        it->second.first += c.mass_kg;
+        it->second.second.first += c.mass_kg * com_L;
+        it->second.second.second += I_Lo;
+      }
+    }
+    for (const std::string& link : order) {
+      const auto& acc = perLink.at(link);
+      const double m = acc.first;
+      const MassProperties mp(m, acc.second.first / m, acc.second.second);
+      MobilizedBody::Weld weld(matter_.updMobilizedBody(bodies_.at(link)), Transform(),
                                Body::Rigid(mp), Transform());
       suitBodies_.push_back(weld.getMobilizedBodyIndex());
+      suitBodyLinks_.push_back(link);
     }
   }
 
@@ -195,6 +273,7 @@ std::unique_ptr<HumanModel> HumanModel::makeAstronaut(const AstronautOptions& op
   if (options.passiveJoints) o.passiveJoints = PassiveJointLaw::readFile(dir + "passive_joints.xml");
   o.stopLaw = options.stopLaw;
   o.gravity_G = options.gravity_G;
+  o.mergeRevoluteTriples = options.mergeRevoluteTriples;
   return std::make_unique<HumanModel>(UrdfDescription::readFile(dir + "astronaut.urdf"), o);
 }
 

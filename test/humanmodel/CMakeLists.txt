@@ -59,3 +59,13 @@ if(EMUSIM_BUILD_BENCHMARKS)
     emusim_set_warnings(humanmodel_inverse_dynamics_benchmark)
   endif()
 endif()
+
+# The generator reproduces the committed model files; check_urdf (liburdfdom-tools) accepts them.
+find_program(EMUSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(EMUSIM_CHECK_URDF check_urdf)
+if(EMUSIM_PYTHON3)
+  add_test(NAME "humanmodel: generator reproduces the committed model files and check_urdf accepts them"
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${EMUSIM_PYTHON3} -DMODELS=${_hm_models}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated -DCHECK_URDF=${EMUSIM_CHECK_URDF}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generator.cmake)
+endif()

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <set>
 
 using emusim::AstronautOptions;
 using emusim::HumanModel;
@@ -54,8 +55,28 @@ TEST_CASE("suited astronaut adds exactly the EMU's 146.4 kg (thesis Table 3.1)")
   CHECK(suited->getNumCoordinates() == 31);  // the suit adds bodies, no degrees of freedom
   const emusim::EmuMassProperties emu =
       emusim::EmuMassProperties::readFile(astronautFile("emu_mass_properties.xml"));
-  CHECK(suited->getSuitBodies().size() == emu.components().size());
   CHECK(emu.statedTotalMass_kg() == 146.4);
+  // One welded body per carrying link, holding the composite of that link's components: its
+  // mass, and its centre of mass, equal the components' (sum; mass-weighted mean; 1e-12).
+  std::set<std::string> links;
+  for (const auto& c : emu.components()) links.insert(c.link);
+  REQUIRE(suited->getSuitBodies().size() == links.size());
+  const SimTK::State& s = suited->getDefaultState();
+  for (std::size_t k = 0; k < suited->getSuitBodies().size(); ++k) {
+    const std::string& link = suited->getSuitBodyLinks()[k];
+    double m = 0;
+    SimTK::Vec3 mc(0);
+    for (const auto& c : emu.components())
+      if (c.link == link) {
+        m += c.mass_kg;
+        mc += c.mass_kg * SimTK::Vec3(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2]);
+      }
+    const auto& body = suited->getMatter().getMobilizedBody(suited->getSuitBodies()[k]);
+    CHECK(body.getBodyMass(s) == Approx(m).margin(1e-12));
+    CHECK((body.getBodyMassCenterStation(s) - mc / m).norm() < 1e-12);
+  }
+  // The trunk carries PLSS, oxygen pack, avionics, HUT, helmet, LCVG part and the remainder.
+  CHECK(links.count("trunk") == 1);
 }
 
 TEST_CASE("thesis initial posture: right-hand centre of mass where the thesis's planar chain "

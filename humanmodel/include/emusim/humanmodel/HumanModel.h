@@ -1,13 +1,15 @@
 #pragma once
 // The astronaut (or any URDF tree) as a Simbody MultibodySystem: built from a UrdfDescription,
-// with optional loop closures (Constraint::Weld), EMU mass bodies welded to the segments, a
+// with optional loop closures (Constraint::Weld), EMU mass bodies welded to the segments (the
+// components on one link combined into one body), a
 // passive joint impedance force element and uniform gravity. Lookup of bodies by link name and
 // of coordinates by joint name.
 //
 // Mapping URDF -> Simbody (notes/simbody-3.7.md 9.9): revolute and continuous -> Pin about the
 // URDF axis (the axis is rotated onto the pin's z), prismatic -> Slider (axis onto x), fixed ->
 // Weld, floating -> Free, planar -> Planar (plane normal onto z; coordinates rz, x, y). The root
-// link is welded to Ground at the Ground origin.
+// link is welded to Ground at the Ground origin. Optionally (default on) a chain of three
+// revolutes about one point through massless links becomes one Gimbal (HumanModelOptions).
 #include "emusim/humanmodel/EmuMassProperties.h"
 #include "emusim/humanmodel/LoopClosure.h"
 #include "emusim/humanmodel/PassiveJointLaw.h"
@@ -35,6 +37,11 @@ struct HumanModelOptions {
   bool passiveJointsEnabledByDefault = true;
   // Uniform gravity in Ground (m/s^2); zero = orbit (the default).
   SimTK::Vec3 gravity_G{0, 0, 0};
+  // Three revolutes about one point with massless links between them and mutually orthogonal,
+  // right-handed axes (a 3-dof joint in URDF) become one MobilizedBody::Gimbal, which Simbody
+  // documents as exactly equivalent to the pins and massless bodies (same q and u = qdot), but
+  // with fewer bodies to realize. The intermediate links then have no body of their own.
+  bool mergeRevoluteTriples = true;
 };
 
 // Which of the bundled astronaut files to use (models/astronaut/).
@@ -44,6 +51,7 @@ struct AstronautOptions {
   bool passiveJoints = true;   // passive_joints.xml
   StopLaw stopLaw = StopLaw::Continuous;
   SimTK::Vec3 gravity_G{0, 0, 0};
+  bool mergeRevoluteTriples = true;  // see HumanModelOptions
   std::string modelsDir;       // empty: findModelsDir()
 };
 
@@ -84,6 +92,7 @@ public:
   // Realized to Topology at construction; the default pose is all coordinates zero.
   const SimTK::State& getDefaultState() const { return system_.getDefaultState(); }
 
+  // Every link has a body except the massless intermediate links of merged revolute triples.
   bool hasBody(const std::string& link) const { return bodies_.count(link) != 0; }
   // Throws emusim::Error naming the link if there is none.
   const SimTK::MobilizedBody& getBody(const std::string& link) const;
@@ -101,7 +110,9 @@ public:
   // Mass of everything the system holds (kg), body plus suit when suited.
   double calcTotalMass_kg(const SimTK::State& s) const { return matter_.calcSystemMass(s); }
   bool isSuited() const { return !suitBodies_.empty(); }
+  // One welded body per link that carries EMU components (their composite), and that link.
   const std::vector<SimTK::MobilizedBodyIndex>& getSuitBodies() const { return suitBodies_; }
+  const std::vector<std::string>& getSuitBodyLinks() const { return suitBodyLinks_; }
   const std::vector<SimTK::ConstraintIndex>& getLoopClosureConstraints() const {
     return loopConstraints_;
   }
@@ -126,6 +137,7 @@ private:
   std::vector<Coordinate> coordinates_;
   std::map<std::string, int> coordinateIndex_;
   std::vector<SimTK::MobilizedBodyIndex> suitBodies_;
+  std::vector<std::string> suitBodyLinks_;
   std::vector<SimTK::ConstraintIndex> loopConstraints_;
   std::vector<PassiveJointLaw> passiveLaws_;
   std::vector<int> passiveCoords_;
