@@ -13,6 +13,10 @@ emusim_add_test(humanmodel_test
     PassiveJointForce_test.cpp
     InverseDynamicsSolver_test.cpp
     KinematicsTable_test.cpp
+    StorageTable_test.cpp
+    LoopClosure_test.cpp
+    EmuMassProperties_test.cpp
+    Posture_test.cpp
   DEPENDS emusim::humanmodel ${EMUSIM_TINYXML_LIBRARY})
 target_include_directories(humanmodel_test SYSTEM PRIVATE ${EMUSIM_TINYXML_INCLUDE_DIR})
 

@@ -208,3 +208,56 @@ TEST_CASE("bad side files: a loop closure or suit component naming a missing lin
   o3.passiveJoints.push_back(p);
   CHECK_THROWS_WITH(HumanModel(arm, o3), Catch::Contains("'wrist'"));
 }
+
+TEST_CASE("coordinate signs follow the documented anatomical conventions on both sides") {
+  emusim::AstronautOptions o = fromSource(false);
+  o.loopClosures = false;  // kinematics of the tree only; no assembly involved
+  const auto model = HumanModel::makeAstronaut(o);
+  // Displacement (m, Ground) of a body's origin (or mass centre) when one coordinate moves by
+  // +0.3 rad from the given start posture.
+  auto move = [&](const std::string& coordinate, const std::string& link, bool com,
+                  const std::vector<std::pair<std::string, double>>& start = {}) {
+    SimTK::State s = model->getDefaultState();
+    for (const auto& kv : start) model->setQ(s, kv.first, kv.second);
+    auto where = [&](const SimTK::State& st) {
+      model->getSystem().realize(st, SimTK::Stage::Position);
+      const SimTK::MobilizedBody& b = model->getBody(link);
+      return com ? b.findStationLocationInGround(st, b.getBodyMassCenterStation(st))
+                 : b.getBodyOriginLocation(st);
+    };
+    const SimTK::Vec3 before = where(s);
+    model->setQ(s, coordinate, model->getQ(s, coordinate) + 0.3);
+    return SimTK::Vec3(where(s) - before);
+  };
+  for (const char* side : {"r_", "l_"}) {
+    const std::string sd = side;
+    const double lateral = sd == "r_" ? +1.0 : -1.0;  // +z is the subject's right
+    // Leg chains (the tree runs from the foot up): dorsiflexion tilts the shank forward, knee
+    // flexion tilts the thigh back, hip flexion tilts the pelvis and trunk forward.
+    CHECK(move(sd + "ankle_flexion", sd + "thigh", false)[0] > 0.05);
+    const std::string pelvis = sd == "r_" ? "pelvis_r" : "pelvis_l";  // origin: the hip centre
+    CHECK(move(sd + "knee_flexion", pelvis, false)[0] < -0.05);
+    CHECK(move(sd + "hip_flexion", pelvis, true)[0] > 0.0);
+    // Stance-hip adduction drops the contralateral (midline) side of the pelvis.
+    CHECK(move(sd + "hip_adduction", pelvis, true)[1] < 0.0);
+    // Inversion (sole toward the midline, relative to the shank) with the foot flat in the
+    // restraint means the shank leans medially: the knee moves toward the midline.
+    CHECK(lateral * move(sd + "ankle_inversion", sd + "thigh", false)[2] < -0.05);
+    // Arms: flexion brings the hanging arm forward; adduction toward the midline; elbow and
+    // wrist flexion bring the forearm and hand forward.
+    CHECK(move(sd + "shoulder_flexion", sd + "hand", true)[0] > 0.1);
+    CHECK(lateral * move(sd + "shoulder_adduction", sd + "hand", true)[2] < -0.1);
+    CHECK(move(sd + "elbow_flexion", sd + "hand", true)[0] > 0.05);
+    CHECK(move(sd + "wrist_flexion", sd + "hand", true)[0] > 0.005);
+    // Internal rotation with the elbow at 90 deg swings the forearm toward the midline.
+    CHECK(lateral * move(sd + "shoulder_rotation", sd + "hand", true,
+                         {{sd + "elbow_flexion", M_PI / 2}})[2] < -0.05);
+    // Ulnar deviation (palm forward): the hand swings toward the little-finger (medial) side.
+    CHECK(lateral * move(sd + "wrist_deviation", sd + "hand", true)[2] < -0.005);
+  }
+  // Lumbar: flexion leans the trunk forward, bending to the right, rotation turns to the left
+  // (the right shoulder comes forward).
+  CHECK(move("lumbar_flexion", "trunk", true)[0] > 0.05);
+  CHECK(move("lumbar_bending", "trunk", true)[2] > 0.05);
+  CHECK(move("lumbar_rotation", "r_upper_arm", false)[0] > 0.02);
+}

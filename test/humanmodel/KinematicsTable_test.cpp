@@ -1,11 +1,10 @@
-// KinematicsTable and StorageTable: CSV in radians and .mot in degrees give the same torques;
-// spline derivatives; storage files round-trip; bad input rejected with file and line.
+// KinematicsTable: CSV in radians and .mot in degrees give the same torques; spline
+// derivatives; bad input rejected with file and line.
 #include "TestPaths.h"
 
 #include "emusim/Error.h"
 #include "emusim/humanmodel/InverseDynamicsSolver.h"
 #include "emusim/humanmodel/KinematicsTable.h"
-#include "emusim/humanmodel/StorageTable.h"
 
 #include <catch2/catch.hpp>
 
@@ -15,7 +14,6 @@
 
 using emusim::HumanModel;
 using emusim::KinematicsTable;
-using emusim::StorageTable;
 using emusim_test::dataFile;
 
 namespace {
@@ -106,37 +104,4 @@ TEST_CASE("kinematics files with missing, unknown or misordered data are rejecte
                     Catch::Contains("too few") && Catch::Contains("need 6"));
   CHECK_THROWS_WITH(KinematicsTable::readFile("motion.txt"), Catch::Contains("unknown kinematics format"));
   for (const auto& p : {unknown, backwards, few}) std::remove(p.c_str());
-}
-
-TEST_CASE("storage file: write then read returns the same numbers to the last bit") {
-  StorageTable t;
-  t.name = "Inverse Dynamics";
-  t.labels = {"time", "a_moment", "b_force"};
-  t.rows = {{0.0, 1.0 / 3.0, -2.5e-17}, {0.01, M_PI, 6.02214076e23}};
-  t.description = {"a free description line"};
-  const std::string path = "humanmodel_test_roundtrip.sto";
-  t.writeFile(path);
-  const StorageTable r = StorageTable::readFile(path);
-  CHECK(r.name == "Inverse Dynamics");
-  CHECK(r.labels == t.labels);
-  CHECK(r.rows == t.rows);  // %.17g round-trips doubles exactly
-  CHECK(r.inDegreesGiven);
-  CHECK_FALSE(r.inDegrees);
-  CHECK(r.description == t.description);
-  std::remove(path.c_str());
-}
-
-TEST_CASE("storage file errors name the file and line") {
-  CHECK_THROWS_WITH(StorageTable::parse("x\nversion=1\ntime\ta\n0\t1\n", "s.sto"),
-                    Catch::Contains("s.sto") && Catch::Contains("endheader"));
-  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\ntime\ta\n0\t1\n0.1\n", "s.sto"),
-                    Catch::Contains("s.sto:5") && Catch::Contains("1 values"));
-  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\ntime\ta\n0\tnan\n", "s.sto"),
-                    Catch::Contains("s.sto:4") && Catch::Contains("'a'"));
-  CHECK_THROWS_WITH(StorageTable::parse("x\nnRows=3\nendheader\ntime\ta\n0\t1\n", "s.sto"),
-                    Catch::Contains("nRows=3"));
-  CHECK_THROWS_WITH(StorageTable::parse("x\nendheader\nt\ta\n0\t1\n", "s.sto"),
-                    Catch::Contains("starting with 'time'"));
-  CHECK_THROWS_WITH(StorageTable().writeFile("/nonexistent-dir/x.sto"),
-                    Catch::Contains("/nonexistent-dir/x.sto"));
 }
