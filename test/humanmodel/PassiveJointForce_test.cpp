@@ -4,6 +4,7 @@
 
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/PassiveJointForce.h"
+#include "emusim/humanmodel/Posture.h"
 
 #include <catch2/catch.hpp>
 
@@ -96,4 +97,52 @@ TEST_CASE("undamped passive swing conserves energy (thesis stops, force jumps at
   // The torque is discontinuous at the stops; error control still holds energy (measured
   // drift 3e-9 J; bound a factor 30 above).
   CHECK(drift < 1e-7);
+}
+
+TEST_CASE("closed-loop astronaut (pelvis weld) swinging under undamped passive joints conserves "
+          "energy and keeps the weld closed") {
+  const std::string dir = std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/astronaut/";
+  emusim::HumanModelOptions o;
+  o.loopClosures = emusim::LoopClosure::readFile(dir + "loop_closures.xml");
+  o.suit = emusim::EmuMassProperties::readFile(dir + "emu_mass_properties.xml");
+  for (auto p : emusim::PassiveJointLaw::readFile(dir + "passive_joints.xml")) {
+    p.b_Nms_per_rad = 0;  // undamped
+    o.passiveJoints.push_back(p);
+  }
+  HumanModel model(emusim::UrdfDescription::readFile(dir + "astronaut.urdf"), o);
+  SimTK::State s = model.getDefaultState();
+  model.applyPosture(s, emusim::Posture::readFile(dir + "initial_posture.xml"));
+  // Symmetric sagittal leg speeds keep both pelvis halves together; arms move freely.
+  for (const char* side : {"r_", "l_"}) {
+    const std::string sd = side;
+    s.updU()[model.getCoordinate(sd + "knee_flexion").u] = 0.4;
+    s.updU()[model.getCoordinate(sd + "hip_flexion").u] = -0.3;
+    s.updU()[model.getCoordinate(sd + "ankle_flexion").u] = 0.2;
+  }
+  s.updU()[model.getCoordinate("r_elbow_flexion").u] = 1.0;
+  s.updU()[model.getCoordinate("l_shoulder_adduction").u] = -0.8;
+  const SimTK::MultibodySystem& sys = model.getSystem();
+  sys.realize(s, SimTK::Stage::Velocity);
+  REQUIRE(SimTK::max(SimTK::abs(s.getQErr())) < 1e-12);
+  REQUIRE(SimTK::max(SimTK::abs(s.getUErr())) < 1e-12);
+  sys.realize(s, SimTK::Stage::Dynamics);
+  const double e0 = sys.calcEnergy(s);
+  SimTK::RungeKuttaMersonIntegrator integ(sys);
+  integ.setAccuracy(1e-9);
+  integ.setConstraintTolerance(1e-10);
+  SimTK::TimeStepper ts(sys, integ);
+  ts.initialize(s);
+  double drift = 0, qerr = 0;
+  for (int i = 1; i <= 100; ++i) {
+    ts.stepTo(i * 0.01);
+    const SimTK::State& si = integ.getState();
+    sys.realize(si, SimTK::Stage::Dynamics);
+    drift = std::max(drift, std::abs(sys.calcEnergy(si) - e0));
+    qerr = std::max(qerr, SimTK::max(SimTK::abs(si.getQErr())));
+  }
+  INFO("energy " << e0 << " J, drift " << drift << " J, weld error " << qerr);
+  // 16 J in all (the thesis posture is far from the bias posture); RK-Merson at 1e-9 with
+  // constraint projection: measured drift 5e-9 J and weld error 5e-14 (bounds 20x and 2000x).
+  CHECK(drift < 1e-7);
+  CHECK(qerr < 1e-10);
 }
