@@ -1,0 +1,39 @@
+#include "emusim/tasks/Astronaut.h"
+
+#include "emusim/Error.h"
+#include "emusim/suitmodel/ModelFiles.h"
+
+namespace emusim {
+
+std::unique_ptr<Astronaut> Astronaut::build(const AstronautOptions& options, const std::string& suitFile) {
+  std::unique_ptr<Astronaut> a(new Astronaut);
+  a->model_ = HumanModel::makeAstronaut(options);
+  a->suited_ = options.suited;
+  if (!options.suited) return a;
+  const std::string path = suitFile.empty() ? modelFile("emu/suit.csv") : suitFile;
+  const SuitDefinition suit = SuitDefinition::readFile(path);
+  HumanModel& m = *a->model_;
+  for (const SuitJoint& joint : suit.joints()) {
+    if (m.findCoordinateIndex(joint.coordinate) < 0)
+      throw Error(path + ": suit joint '" + joint.name + "' names coordinate '" + joint.coordinate +
+                  "', which the astronaut model does not have");
+    const HumanModel::Coordinate& c = m.getCoordinate(joint.coordinate);
+    const SimTK::MobilizedBody& mobod = m.getMatter().getMobilizedBody(c.mobod);
+    a->suitJoints_.push_back(&SuitJointForce::addTo(m.updSystem(), m.updForces(), mobod, c.indexInMobilizer, joint));
+  }
+  m.updSystem().realizeTopology();
+  return a;
+}
+
+const SuitJointForce* Astronaut::findSuitJoint(const std::string& coordinate) const {
+  for (const SuitJointForce* f : suitJoints_)
+    if (f->joint().coordinate == coordinate) return f;
+  return nullptr;
+}
+
+void Astronaut::initializeSuit(SimTK::State& state) const {
+  model_->getSystem().realize(state, SimTK::Stage::Position);
+  for (const SuitJointForce* f : suitJoints_) f->initializeHistory(state);
+}
+
+}  // namespace emusim

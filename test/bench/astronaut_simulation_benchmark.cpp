@@ -1,0 +1,49 @@
+// Google Benchmark: a 10 s forward simulation of the astronaut (passive joints, zero gravity,
+// thesis initial posture, arms set swinging), suited against unsuited, same integrator
+// (Runge-Kutta-Merson) and accuracy. Run: build/bin/astronaut_simulation_benchmark
+#include "emusim/humanmodel/Posture.h"
+#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/tasks/Astronaut.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace emusim;
+
+void simulate(benchmark::State& state, bool suited) {
+  AstronautOptions options;
+  options.suited = suited;
+  const auto astronaut = Astronaut::build(options);
+  const HumanModel& m = astronaut->model();
+  SimTK::State start = m.getDefaultState();
+  m.applyPosture(start, Posture::readFile(modelFile("astronaut/initial_posture.xml")));
+  for (const char* c : {"r_elbow_flexion", "l_elbow_flexion"}) m.setQ(start, c, 0.7);
+  astronaut->initializeSuit(start);
+  for (const char* c : {"r_elbow_flexion", "l_elbow_flexion", "r_shoulder_flexion", "l_shoulder_flexion"})
+    start.updU()[m.getCoordinate(c).u] = 0.5;  // rad/s
+  const double accuracy = static_cast<double>(state.range(0)) * 1e-6;
+  int steps = 0, reversals = 0;
+  for (auto _ : state) {
+    SimTK::RungeKuttaMersonIntegrator integ(m.getSystem());
+    integ.setAccuracy(accuracy);
+    SimTK::TimeStepper ts(m.getSystem(), integ);
+    ts.initialize(start);
+    ts.stepTo(10.0);
+    steps = integ.getNumStepsTaken();
+    reversals = 0;
+    for (const SuitJointForce* f : astronaut->suitJoints()) reversals += static_cast<int>(f->getHistory(ts.getState()).size()) - 1;
+    benchmark::DoNotOptimize(ts.getState().getQ()[0]);
+  }
+  state.counters["steps"] = steps;
+  state.counters["suit_turning_points_at_end"] = reversals;
+}
+
+void BM_Astronaut10s_Unsuited(benchmark::State& s) { simulate(s, false); }
+void BM_Astronaut10s_Suited(benchmark::State& s) { simulate(s, true); }
+BENCHMARK(BM_Astronaut10s_Unsuited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Astronaut10s_Suited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,1 @@
+emusim_add_test(tasks_tests SOURCES astronaut_test.cpp DEPENDS emusim::tasks)

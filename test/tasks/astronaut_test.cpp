@@ -1,0 +1,91 @@
+#include "emusim/tasks/Astronaut.h"
+
+#include "emusim/humanmodel/Posture.h"
+#include "emusim/suitmodel/PreisachModel.h"
+#include "emusim/suitmodel/Units.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace emusim;
+
+namespace {
+std::string models(const std::string& file) { return std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/" + file; }
+
+SimTK::State postured(const Astronaut& a) {
+  SimTK::State s = a.model().getDefaultState();
+  a.model().applyPosture(s, Posture::readFile(models("astronaut/initial_posture.xml")));
+  a.initializeSuit(s);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("Suited and unsuited astronauts differ by the suit's mass and joint torques only") {
+  AstronautOptions o;
+  const auto unsuited = Astronaut::build(o);
+  o.suited = true;
+  const auto suited = Astronaut::build(o);
+  CHECK(!unsuited->isSuited());
+  CHECK(unsuited->suitJoints().empty());
+  REQUIRE(suited->suitJoints().size() == 8);
+  const SimTK::State su = suited->model().getDefaultState(), un = unsuited->model().getDefaultState();
+  // Thesis Table 3.1: the EMU adds 146.4 kg (file values to 12 digits).
+  CHECK(suited->model().calcTotalMass_kg(su) - unsuited->model().calcTotalMass_kg(un) == Approx(146.4).margin(1e-9));
+  CHECK(suited->model().getNumCoordinates() == unsuited->model().getNumCoordinates());
+  CHECK(suited->model().getForces().getNumForces() - unsuited->model().getForces().getNumForces() == 8);
+  CHECK(suited->findSuitJoint("r_elbow_flexion") != nullptr);
+  CHECK(suited->findSuitJoint("r_wrist_flexion") == nullptr);
+}
+
+TEST_CASE("On the astronaut, each suit joint adds exactly -f(theta) of its own loop to its coordinate") {
+  AstronautOptions o;
+  const auto unsuited = Astronaut::build(o);
+  o.suited = true;
+  const auto suited = Astronaut::build(o);
+  SimTK::State su = postured(*suited), un = postured(*unsuited);
+  suited->model().getSystem().realize(su, SimTK::Stage::Dynamics);
+  unsuited->model().getSystem().realize(un, SimTK::Stage::Dynamics);
+  const SimTK::Vector& fs = suited->model().getSystem().getMobilityForces(su, SimTK::Stage::Dynamics);
+  const SimTK::Vector& fu = unsuited->model().getSystem().getMobilityForces(un, SimTK::Stage::Dynamics);
+  // Independent path: the loop files through a standalone model, on the ascending branch
+  // (zero speeds, so no damping; zero gravity, so the suit mass adds no mobility force).
+  const struct {
+    const char* coordinate;
+    const char* loop;
+  } joints[] = {{"r_elbow_flexion", "elbow"}, {"l_shoulder_flexion", "shoulder"}, {"r_knee_flexion", "knee"},
+                {"l_ankle_flexion", "ankle"}};
+  for (const auto& j : joints) {
+    const PreisachModel m = PreisachModel::fromMajorLoopFile(models("emu/" + std::string(j.loop) + ".csv"));
+    const double q = suited->model().getQ(su, j.coordinate);
+    const PreisachHistory h = m.makeHistory(InitialBranch::Ascending, q);
+    const SimTK::UIndex u = suited->model().getCoordinate(j.coordinate).u;
+    INFO(j.coordinate << " at " << q * kDegPerRad << " deg");
+    CHECK(fs[u] - fu[u] == Approx(-m.torque_Nm(h, q)).margin(1e-12));
+  }
+  // A coordinate without a suit joint gets nothing extra.
+  const SimTK::UIndex wrist = suited->model().getCoordinate("r_wrist_flexion").u;
+  CHECK(fs[wrist] - fu[wrist] == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("A suited astronaut swings freely with its suit joints reversing") {
+  AstronautOptions o;
+  o.suited = true;
+  const auto suited = Astronaut::build(o);
+  SimTK::State s = postured(*suited);
+  suited->model().setQ(s, "r_elbow_flexion", 40 * kRadPerDeg);
+  suited->model().setQ(s, "l_elbow_flexion", 40 * kRadPerDeg);
+  suited->initializeSuit(s);
+  SimTK::RungeKuttaMersonIntegrator integ(suited->model().getSystem());
+  integ.setAccuracy(1e-6);
+  SimTK::TimeStepper ts(suited->model().getSystem(), integ);
+  ts.initialize(s);
+  ts.stepTo(3.0);
+  const SimTK::State& end = ts.getState();
+  const SuitJointForce* elbow = suited->findSuitJoint("r_elbow_flexion");
+  REQUIRE(elbow != nullptr);
+  CHECK(std::isfinite(elbow->getAngle_rad(end)));
+  CHECK(elbow->getAbsorbedWork_J(end) != 0.0);
+  std::size_t reversals = 0;
+  for (const SuitJointForce* f : suited->suitJoints()) reversals += f->getHistory(end).size() - 1;
+  CHECK(reversals >= 1);
+}
