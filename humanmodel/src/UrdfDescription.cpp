@@ -3,6 +3,7 @@
 #include "emusim/Error.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -146,7 +147,23 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
   if (!model->getRoot()) throw Error(sourceName + ": URDF has no root link");
   d.rootLink_ = model->getRoot()->name;
 
-  // Depth-first from the root; children in the order urdfdom keeps them (file order of joints).
+  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
+  // position in the file instead, so coordinates come out in the order the author wrote them.
+  std::map<std::string, std::size_t> fileOrder;
+  {
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    if (const TiXmlElement* robot = doc.RootElement())
+      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+           e = e->NextSiblingElement("joint"))
+        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
+  }
+  auto rank = [&](const std::string& joint) {
+    auto it = fileOrder.find(joint);
+    return it == fileOrder.end() ? fileOrder.size() : it->second;
+  };
+
+  // Depth-first from the root, children in file order.
   std::set<std::string> reached;
   std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
   std::vector<urdf::LinkConstSharedPtr> order;
@@ -156,8 +173,12 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     if (!reached.insert(link->name).second)
       throw Error(sourceName + ": link '" + link->name + "' is reached twice from the root");
     order.push_back(link);
-    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it)
-      stack.push_back(*it);
+    std::vector<urdf::LinkConstSharedPtr> children(link->child_links.begin(),
+                                                   link->child_links.end());
+    std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+      return rank(a->parent_joint->name) < rank(b->parent_joint->name);
+    });
+    for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
 
   // Every link has at most one parent (urdfdom checks), so links not reachable from the root
@@ -210,6 +231,8 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     }
     if (link->parent_joint) l.parentJoint = link->parent_joint->name;
     for (const auto& j : link->child_joints) l.childJoints.push_back(j->name);
+    std::stable_sort(l.childJoints.begin(), l.childJoints.end(),
+                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
     d.links_.push_back(l);
 
     if (link->parent_joint) {

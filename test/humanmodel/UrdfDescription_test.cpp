@@ -206,3 +206,19 @@ TEST_CASE("URDF joint types map onto the description (continuous, prismatic, fix
   CHECK(d.mobilityCount() == 1 + 1 + 0 + 3 + 6);
   CHECK(std::string(emusim::toString(UrdfJointType::Planar)) == "planar");
 }
+
+TEST_CASE("tree order follows the file: right leg first in the astronaut, as written") {
+  const UrdfDescription d = UrdfDescription::readFile(astronautFile("astronaut.urdf"));
+  // The file lists the right leg's joints first (urdfdom itself sorts joints by name).
+  CHECK(d.joints().front().name == "r_ankle_rotation");
+  CHECK(d.links()[1].name == "r_ankle_link1");
+  // Depth first: the whole right leg, the lumbar and both arms (children of the right pelvis
+  // half) come before the left leg, which starts at the restraint again.
+  std::size_t rArm = 0, lLeg = 0;
+  for (std::size_t i = 0; i < d.joints().size(); ++i) {
+    if (d.joints()[i].name == "r_shoulder_flexion") rArm = i;
+    if (d.joints()[i].name == "l_ankle_rotation") lLeg = i;
+  }
+  CHECK(rArm < lLeg);
+  CHECK(d.link("trunk").childJoints.front() == "r_shoulder_flexion");
+}

@@ -64,8 +64,8 @@ public:
   const std::string& sourceName() const { return sourceName_; }
   const std::string& robotName() const { return robotName_; }
   const std::string& rootLinkName() const { return rootLink_; }
-  // Links and joints in tree order: depth first from the root, children in file order, so a
-  // parent always precedes its children.
+  // Links and joints in tree order: depth first from the root, children in the order their
+  // joints appear in the file, so a parent always precedes its children.
   const std::vector<UrdfLink>& links() const { return links_; }
   const std::vector<UrdfJoint>& joints() const { return joints_; }
   bool hasLink(const std::string& name) const;
