@@ -96,7 +96,6 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     MobilizedBody& parent = matter_.updMobilizedBody(bodies_.at(j.parentLink));
     const Body::Rigid body(toMassProperties(child));
     const Transform X_PJ = toTransform(j.X_PJ);
-    const UnitVec3 axis(Vec3(j.axis[0], j.axis[1], j.axis[2]));
     MobilizedBodyIndex index;
     std::vector<std::pair<std::string, bool>> mobilities;  // (name, rotational)
     std::vector<const UrdfJoint*> sources;                  // joint of each mobility
@@ -117,21 +116,21 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     } else switch (j.type) {
       case UrdfJointType::Revolute:
       case UrdfJointType::Continuous: {
-        const Rotation R_JF(axis, ZAxis);  // pin axis z of F and M = URDF axis
+        const Rotation R_JF(axisOf(j), ZAxis);  // pin axis z of F and M = URDF axis
         MobilizedBody::Pin pin(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
         index = pin.getMobilizedBodyIndex();
         mobilities.emplace_back(j.name, true);
         break;
       }
       case UrdfJointType::Prismatic: {
-        const Rotation R_JF(axis, XAxis);  // slider translates along x of F
+        const Rotation R_JF(axisOf(j), XAxis);  // slider translates along x of F
         MobilizedBody::Slider slider(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
         index = slider.getMobilizedBodyIndex();
         mobilities.emplace_back(j.name, false);
         break;
       }
       case UrdfJointType::Planar: {
-        const Rotation R_JF(axis, ZAxis);  // plane normal = z of F
+        const Rotation R_JF(axisOf(j), ZAxis);  // plane normal = z of F
         MobilizedBody::Planar planar(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
         index = planar.getMobilizedBodyIndex();
         mobilities = {{j.name + "_rz", true}, {j.name + "_x", false}, {j.name + "_y", false}};
