@@ -28,6 +28,8 @@ import csv
 import math
 import os
 import sys
+import xml.dom.minidom
+from xml.sax.saxutils import escape
 
 REFERENCE_STATURE_M = 1.75  # [E] stature assumed for the thesis's segment lengths (50th-pct male)
 
@@ -175,6 +177,11 @@ def combine(bodies):
         if abs(dx) > 1e-12 or abs(dz) > 1e-12:
             fail("internal: composite bodies must be stacked along y")
     return Body(m, com, (ixx, iyy, izz))
+
+
+def xa(text):
+    """Text for a double-quoted XML attribute."""
+    return escape(text, {'"': "&quot;"})
 
 
 def fmt(x):
@@ -431,7 +438,7 @@ class Model:
             out.append('  <coordinate name="%s" k_Nm_per_rad="%s" b_Nms_per_rad="%s" '
                        'q_bias_deg="%s" q_min_deg="%s" q_max_deg="%s" k_stop_Nm_per_rad="%s"'
                        % (name, fmt(k), fmt(b), fmt(bias), fmt(lo), fmt(hi), fmt(kstop)))
-            out.append('              source="%s"/>' % src)
+            out.append('              source="%s"/>' % xa(src))
         out += ["</passive_joints>", ""]
         return "\n".join(out)
 
@@ -559,8 +566,8 @@ class Model:
             check_inertia(name, inertia)
             out.append('  <component name="%s" link="%s" mass_kg="%s" com_m="%s"'
                        % (name, link, fmt(m), vec(com)))
-            out.append('             inertia_kgm2="%s" shape="%s"' % (vec(inertia), shape))
-            out.append('             source="%s"/>' % src)
+            out.append('             inertia_kgm2="%s" shape="%s"' % (vec(inertia), xa(shape)))
+            out.append('             source="%s"/>' % xa(src))
         out += ["</emu_mass_properties>", ""]
         return "\n".join(out)
 
@@ -588,7 +595,7 @@ class Model:
             for side in ("r", "l"):
                 out.append('  <coordinate name="%s_%s" value_deg="%s" thesis_joint="%s" '
                            'thesis_value_deg="%s" rule="%s"/>'
-                           % (side, group, fmt(ours), thesis_name, fmt(thesis_deg), rule))
+                           % (side, group, fmt(ours), thesis_name, fmt(thesis_deg), xa(rule)))
         out += ["</posture>", ""]
         return "\n".join(out)
 
@@ -611,6 +618,11 @@ def main():
              "passive_joints.xml": model.passive_joints(),
              "emu_mass_properties.xml": model.emu_xml(),
              "initial_posture.xml": model.initial_posture()}
+    for name, text in files.items():
+        try:  # every output must be well-formed XML (comments without "--", escaped text)
+            xml.dom.minidom.parseString(text)
+        except Exception as e:  # noqa: BLE001 - report any parser error the same way
+            fail("internal: generated %s is not well-formed XML: %s" % (name, e))
     for name, text in files.items():
         path = os.path.join(args.output_dir, name)
         tmp = path + ".tmp"

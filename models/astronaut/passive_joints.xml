@@ -13,29 +13,29 @@
   <coordinate name="r_ankle_inversion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-25" q_max_deg="35" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
   <coordinate name="r_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="-21" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
   <coordinate name="r_knee_flexion" k_Nm_per_rad="5" b_Nms_per_rad="0.5" q_bias_deg="47" q_min_deg="0" q_max_deg="130" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
   <coordinate name="r_hip_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="r_hip_adduction" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="r_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="50" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
   <coordinate name="l_ankle_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-20" q_max_deg="20" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
   <coordinate name="l_ankle_inversion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-25" q_max_deg="35" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
   <coordinate name="l_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="-21" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
   <coordinate name="l_knee_flexion" k_Nm_per_rad="5" b_Nms_per_rad="0.5" q_bias_deg="47" q_min_deg="0" q_max_deg="130" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
   <coordinate name="l_hip_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="l_hip_adduction" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="l_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="50" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener & Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
   <coordinate name="lumbar_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-30" q_max_deg="75" k_stop_Nm_per_rad="200"
               source="[E] lower-body-like stiffness; bias NBP 0 deg"/>
   <coordinate name="lumbar_bending" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-35" q_max_deg="35" k_stop_Nm_per_rad="200"
