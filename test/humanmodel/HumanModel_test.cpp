@@ -261,3 +261,20 @@ TEST_CASE("coordinate signs follow the documented anatomical conventions on both
   CHECK(move("lumbar_bending", "trunk", true)[2] > 0.05);
   CHECK(move("lumbar_rotation", "r_upper_arm", false)[0] > 0.02);
 }
+
+TEST_CASE("bodies added after construction (a payload) keep the coordinates' q and u indices") {
+  auto model = HumanModel::makeAstronaut(fromSource(false));
+  SimTK::MobilizedBody::Slider payload(
+      model->updMatter().Ground(), SimTK::Transform(),
+      SimTK::Body::Rigid(SimTK::MassProperties(1200, SimTK::Vec3(0), SimTK::Inertia(300))),
+      SimTK::Transform());
+  model->updSystem().realizeTopology();
+  SimTK::State s = model->getDefaultState();
+  CHECK(s.getNU() == 32);
+  for (const auto& c : model->getCoordinates()) {
+    const SimTK::MobilizedBody& mb = model->getMatter().getMobilizedBody(c.mobod);
+    CHECK(mb.getFirstQIndex(s) + c.indexInMobilizer == c.q);
+    CHECK(mb.getFirstUIndex(s) + c.indexInMobilizer == c.u);
+  }
+  CHECK(payload.getFirstUIndex(s) == 31);
+}
