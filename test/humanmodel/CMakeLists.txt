@@ -61,6 +61,8 @@ if(EMUSIM_BUILD_BENCHMARKS)
     target_compile_definitions(humanmodel_inverse_dynamics_benchmark PRIVATE
       EMUSIM_MODELS_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/models")
     emusim_set_warnings(humanmodel_inverse_dynamics_benchmark)
+    add_test(NAME "humanmodel: inverse-dynamics benchmark runs"
+      COMMAND humanmodel_inverse_dynamics_benchmark --benchmark_min_time=0.01)
   endif()
 endif()
 
