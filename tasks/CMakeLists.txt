@@ -1,5 +1,13 @@
 # emusim::tasks: task drivers on the astronaut (suited or unsuited).
 emusim_add_library(tasks
-  SOURCES src/Astronaut.cpp
+  SOURCES
+    src/Astronaut.cpp
+    src/JointWork.cpp
+    src/PayloadPath.cpp
+    src/PayloadTranslationTask.cpp
+    src/StudyFiles.cpp
+    src/StudyReport.cpp
   DEPENDS emusim::humanmodel emusim::suitjoint
   SIMBODY)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(emusim_tasks PRIVATE Eigen3::Eigen)

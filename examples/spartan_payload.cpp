@@ -1,0 +1,197 @@
+// spartan_payload: the thesis's Spartan payload study (sections 3.3.2, 4.2): the astronaut pulls
+// the 1200 kg Spartan payload 25 cm toward himself in 10 s (sinusoidal velocity, eq. 3.16), with a
+// rigid or a compliant lower body, unsuited and suited. Writes, in --output DIR:
+//   summary.csv, checks.csv, report.md (thesis Tables 4.1-4.3 side by side with ours),
+//   <lower>_<suit>/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv,
+//   figures/*.png (via examples/plot_spartan_payload.py, Figures 4.3-4.10).
+#include "emusim/Error.h"
+#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/suitmodel/Units.h"
+#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/StudyReport.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--no-replay] [--no-figures]\n"
+    "\n"
+    "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition\n"
+    "and writes DIR/summary.csv, DIR/checks.csv, DIR/report.md, one folder per condition\n"
+    "(coordinates.mot in degrees, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv)\n"
+    "and DIR/figures/*.png.\n"
+    "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
+    "                     compliant_suited (default: all four)\n"
+    "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
+    "  --no-replay        skip the forward-dynamics round trip of the inverse-dynamics torques\n"
+    "  --no-figures       do not call the plotting script\n";
+
+struct Usage {
+  std::string message;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+std::string scriptPath() {
+  for (const std::string& p : {std::string(EMUSIM_EXAMPLES_DIR) + "/plot_spartan_payload.py",
+                               std::string(EMUSIM_INSTALL_SCRIPTS_DIR) + "/plot_spartan_payload.py"})
+    if (std::filesystem::exists(p)) return p;
+  return "";
+}
+
+int run(int argc, char** argv) {
+  std::string dir;
+  std::vector<std::string> conditions{"rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
+  double interval = 0.01;
+  bool replay = true, figures = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw Usage{a + " needs a value"};
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--output") dir = value();
+    else if (a == "--conditions") conditions = split(value());
+    else if (a == "--interval") {
+      const std::string v = value();
+      char* end = nullptr;
+      interval = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end || !(interval > 0) || interval > 0.01) throw Usage{"--interval must be a number in (0, 0.01], got '" + v + "'"};
+    } else if (a == "--no-replay") replay = false;
+    else if (a == "--no-figures") figures = false;
+    else throw Usage{"unknown option '" + a + "'"};
+  }
+  if (dir.empty()) throw Usage{"--output DIR is required"};
+  if (conditions.empty()) throw Usage{"--conditions is empty"};
+  for (const std::string& c : conditions)
+    if (c != "rigid_unsuited" && c != "rigid_suited" && c != "compliant_unsuited" && c != "compliant_suited")
+      throw Usage{"unknown condition '" + c + "' (known: rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited)"};
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) throw emusim::Error(dir + ": cannot create the output directory");
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::vector<emusim::PayloadTaskResult> results;
+  results.reserve(conditions.size());
+  std::vector<emusim::ConditionOutcome> outcomes;
+  std::vector<emusim::JointSummary> summary;
+  double simulation_s = 0, id_s = 0, replay_s = 0;
+  emusim::PayloadTaskOptions base;
+  base.recordInterval_s = interval;
+  std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
+  for (const std::string& c : conditions) {
+    emusim::PayloadTaskOptions o = base;
+    o.lowerBody = c.rfind("rigid", 0) == 0 ? emusim::LowerBody::Rigid : emusim::LowerBody::Compliant;
+    o.suited = c.find("_suited") != std::string::npos;
+    const emusim::PayloadTranslationTask task(o);
+    int shown = -1;
+    results.push_back(task.run([&](double f) {
+      const int decile = static_cast<int>(10 * f);
+      if (decile == shown) return;
+      shown = decile;
+      std::printf("\r  %-20s %3d %%", c.c_str(), 10 * decile);
+      std::fflush(stdout);
+    }));
+    const emusim::PayloadTaskResult& r = results.back();
+    simulation_s += r.simulationWall_s;
+    id_s += r.inverseDynamicsWall_s;
+    emusim::ConditionOutcome out;
+    out.lowerBody = o.lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant";
+    out.suit = o.suited ? "suited" : "unsuited";
+    out.result = &r;
+    out.joints = emusim::summarizeJoints(r, out.lowerBody, out.suit);
+    out.payloadDisplacement_m = r.payloadDisplacement_m.back();
+    for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
+    for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
+    for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
+    if (replay) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto q = task.replayWithJointTorques(r);
+      replay_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double worst = 0;
+      for (std::size_t f = 0; f < q.size(); ++f)
+        for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.q_rad[f][i]));
+      out.replayMaxAngleError_deg = worst * emusim::kDegPerRad;
+    }
+    const std::string folder = dir + "/" + c;
+    std::filesystem::create_directories(folder, ec);
+    emusim::writeConditionFiles(r, folder);
+    summary.insert(summary.end(), out.joints.begin(), out.joints.end());
+    std::printf("\r  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", c.c_str(),
+                r.integratorSteps, r.simulationWall_s, r.inverseDynamicsWall_s);
+    outcomes.push_back(std::move(out));
+  }
+  std::ostringstream setup;
+  setup << "Task: " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
+        << base.payloadSize_m[0] << " x " << base.payloadSize_m[1] << " x " << base.payloadSize_m[2]
+        << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
+        << interval << " s; Runge-Kutta-Merson, accuracy " << base.integratorAccuracy
+        << ". Joint torques: inverse dynamics with the hand/pelvis constraint multipliers chosen to minimise the sum of "
+           "squared joint torques, no force left on the payload (drive removed); passive impedance is part of the joint "
+           "torque, the suit is a load.\n";
+  emusim::writeFileAtomically(dir + "/summary.csv", emusim::summaryCsv(summary));
+  emusim::writeFileAtomically(dir + "/checks.csv", emusim::checksCsv(outcomes));
+  emusim::writeFileAtomically(dir + "/report.md",
+                              emusim::studyReportMarkdown(outcomes, emusim::modelFile("tasks/spartan_thesis_work.csv"),
+                                                          emusim::modelFile("tasks/spartan_thesis_torque_differential.csv"),
+                                                          setup.str()));
+  double figures_s = 0;
+  if (figures) {
+    const std::string script = scriptPath();
+    if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' > '" + dir + "/figures.log' 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+      throw emusim::Error("the plotting script failed; see " + dir + "/figures.log");
+    figures_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  std::printf("\n%-10s %-9s %-9s %10s %10s %10s %12s %12s %10s\n", "lower", "suit", "joint", "work_J", "pos_J", "neg_J",
+              "max_tau_Nm", "min_tau_Nm", "final_deg");
+  for (const emusim::JointSummary& j : summary)
+    std::printf("%-10s %-9s %-9s %10.4f %10.4f %10.4f %12.4f %12.4f %10.2f\n", j.lowerBody.c_str(), j.suit.c_str(),
+                j.joint.c_str(), j.work.work_J, j.work.positiveWork_J, j.work.negativeWork_J, j.maxTorque_Nm, j.minTorque_Nm,
+                j.finalAngle_deg);
+  std::printf("\nchecks: ");
+  for (const emusim::ConditionOutcome& o : outcomes)
+    std::printf("%s %s: payload %.4f m, hand error %.2e mm, replay %.2e deg; ", o.lowerBody.c_str(), o.suit.c_str(),
+                o.payloadDisplacement_m, o.maxHandError_mm, o.replayMaxAngleError_deg);
+  std::printf("\ntime: simulations %.2f s, inverse dynamics %.2f s, replays %.2f s, figures %.2f s, total %.2f s\n",
+              simulation_s, id_s, replay_s, figures_s, total_s);
+  std::cout << "wrote " << dir << "/summary.csv, checks.csv, report.md" << (figures ? ", figures/" : "") << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const Usage& u) {
+    std::cerr << "error: " << u.message << " (see --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "\nerror: " << e.what() << "\n";
+    return 1;
+  }
+}

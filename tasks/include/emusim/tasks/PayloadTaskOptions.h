@@ -1,0 +1,37 @@
+#pragma once
+// Options of the payload translation task (thesis section 3.3.2: the Spartan payload).
+#include "emusim/tasks/PayloadPath.h"
+
+#include <string>
+
+namespace emusim {
+
+enum class LowerBody {
+  // Ankles, knees, hips and lumbar locked (thesis 3.3.2.1). The arms then have one redundant
+  // degree of freedom each; the shoulder's axial rotation is held at its initial value so the
+  // hand path alone determines the arm posture, as the thesis's inverse kinematics did
+  // (suited and unsuited postures identical, its Figure 4.3).
+  Rigid,
+  // Every joint free, moving under passive impedance (and the suit) (thesis 3.3.2.2).
+  Compliant,
+};
+
+struct PayloadTaskOptions {
+  LowerBody lowerBody = LowerBody::Rigid;
+  bool suited = false;
+  // Thesis eq. 3.16: 0.25 m in 10 s, sinusoidal velocity, pulled straight toward the astronaut
+  // (-x, posterior) in the horizontal plane ("0 deg with respect to inertial space").
+  PayloadPath path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.25, 10.0);
+  double payloadMass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (data-sources.md 5)
+  SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (data-sources.md 5)
+  double recordInterval_s = 0.01;                 // states recorded every 10 ms
+  double integratorAccuracy = 1e-6;               // Runge-Kutta-Merson relative accuracy
+  // The astronaut first holds the payload still for this long (t < 0, not recorded), so that the
+  // free joints settle under passive impedance and the suit instead of starting the pull out of
+  // equilibrium (which shows as a torque spike at t = 0). The thesis starts at t = 0 directly.
+  double hold_s = 2.0;
+  std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
+  std::string suitFile;                           // empty: models/emu/suit.csv
+};
+
+}  // namespace emusim

@@ -1,0 +1,42 @@
+#pragma once
+// Files of the payload study: per condition the coordinates (.mot, degrees), the inverse-dynamics
+// joint torques (.sto, <coordinate>_moment), cumulative work and stick-figure points (CSV); and
+// the per-joint summary rows. Every file is written whole or not at all.
+#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/PayloadTaskResult.h"
+
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+// The joints the thesis reports (right side, sagittal flexion/extension), plus lumbar.
+struct ReportedJoint {
+  const char* joint;       // "ankle"
+  const char* coordinate;  // "r_ankle_flexion"
+};
+const std::vector<ReportedJoint>& reportedJoints();
+
+struct JointSummary {
+  std::string lowerBody, suit, joint, coordinate;
+  JointWork work;
+  double maxTorque_Nm = 0, minTorque_Nm = 0, finalAngle_deg = 0, initialAngle_deg = 0;
+  std::vector<double> torque_Nm, angle_deg;  // time series of the coordinate
+};
+
+// Index of a coordinate in the result; throws emusim::Error naming it if absent.
+std::size_t coordinateIndex(const PayloadTaskResult& result, const std::string& coordinate);
+
+// Summary of every reported joint for one condition ("rigid"/"compliant", "unsuited"/"suited").
+std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& result, const std::string& lowerBody,
+                                          const std::string& suit);
+
+// Writes folder/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv
+// (the folder must exist).
+void writeConditionFiles(const PayloadTaskResult& result, const std::string& folder);
+
+// summary.csv text: lower_body,suit,joint,work_J,positive_work_J,negative_work_J,
+// max_torque_Nm,min_torque_Nm,final_angle_deg
+std::string summaryCsv(const std::vector<JointSummary>& rows);
+
+}  // namespace emusim

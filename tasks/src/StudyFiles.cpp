@@ -1,0 +1,120 @@
+#include "emusim/tasks/StudyFiles.h"
+
+#include "emusim/Error.h"
+#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/suitmodel/Units.h"
+
+#include <algorithm>
+
+namespace emusim {
+
+const std::vector<ReportedJoint>& reportedJoints() {
+  static const std::vector<ReportedJoint> joints{{"ankle", "r_ankle_flexion"},       {"knee", "r_knee_flexion"},
+                                                {"hip", "r_hip_flexion"},           {"shoulder", "r_shoulder_flexion"},
+                                                {"elbow", "r_elbow_flexion"},       {"wrist", "r_wrist_flexion"},
+                                                {"lumbar", "lumbar_flexion"}};
+  return joints;
+}
+
+std::size_t coordinateIndex(const PayloadTaskResult& r, const std::string& coordinate) {
+  const auto it = std::find(r.coordinates.begin(), r.coordinates.end(), coordinate);
+  if (it == r.coordinates.end()) throw Error("payload study: the model has no coordinate '" + coordinate + "'");
+  return static_cast<std::size_t>(it - r.coordinates.begin());
+}
+
+std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& r, const std::string& lowerBody,
+                                          const std::string& suit) {
+  std::vector<JointSummary> rows;
+  for (const ReportedJoint& j : reportedJoints()) {
+    const std::size_t i = coordinateIndex(r, j.coordinate);
+    JointSummary s;
+    s.lowerBody = lowerBody;
+    s.suit = suit;
+    s.joint = j.joint;
+    s.coordinate = j.coordinate;
+    std::vector<double> speed;
+    for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+      s.torque_Nm.push_back(r.jointTorque_Nm[f][i]);
+      s.angle_deg.push_back(r.q_rad[f][i] * kDegPerRad);
+      speed.push_back(r.u_radPerS[f][i]);
+    }
+    s.work = calcJointWork(r.time_s, s.torque_Nm, speed);
+    s.maxTorque_Nm = *std::max_element(s.torque_Nm.begin(), s.torque_Nm.end());
+    s.minTorque_Nm = *std::min_element(s.torque_Nm.begin(), s.torque_Nm.end());
+    s.initialAngle_deg = s.angle_deg.front();
+    s.finalAngle_deg = s.angle_deg.back();
+    rows.push_back(std::move(s));
+  }
+  return rows;
+}
+
+namespace {
+
+StorageTable storage(const PayloadTaskResult& r, const std::string& name, bool degrees, const std::string& suffix,
+                     const std::vector<std::vector<double>>& values, double scale, const std::string& note) {
+  StorageTable t;
+  t.name = name;
+  t.inDegrees = degrees;
+  t.inDegreesGiven = true;
+  t.description = {"emusim payload translation task, condition " + r.condition, note};
+  t.labels.push_back("time");
+  for (const std::string& c : r.coordinates) t.labels.push_back(c + suffix);
+  for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+    std::vector<double> row{r.time_s[f]};
+    for (double v : values[f]) row.push_back(v * scale);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace
+
+void writeConditionFiles(const PayloadTaskResult& r, const std::string& folder) {
+  storage(r, "Coordinates", true, "", r.q_rad, kDegPerRad, "Units are S.I. units (second, meters, Newtons, ...); angles are in degrees.")
+      .writeFile(folder + "/coordinates.mot");
+  storage(r, "Inverse Dynamics", false, "_moment", r.jointTorque_Nm, 1.0,
+          "Net joint torque (N m): muscles and tissues incl. passive impedance; suit, payload and gravity are loads.")
+      .writeFile(folder + "/inverse_dynamics.sto");
+
+  std::string work = "time_s";
+  for (const std::string& c : r.coordinates) work += "," + c + "_work_J";
+  work += "\n";
+  std::vector<std::vector<double>> cumulative;
+  for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
+    std::vector<double> tau, speed;
+    for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+      tau.push_back(r.jointTorque_Nm[f][i]);
+      speed.push_back(r.u_radPerS[f][i]);
+    }
+    cumulative.push_back(calcJointWork(r.time_s, tau, speed).cumulativeWork_J);
+  }
+  for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+    work += formatFullPrecision(r.time_s[f]);
+    for (const auto& c : cumulative) work += "," + formatFullPrecision(c[f]);
+    work += "\n";
+  }
+  writeFileAtomically(folder + "/cumulative_work.csv", work);
+
+  std::string stick = "time_s";
+  for (const std::string& p : r.stickPointNames) stick += "," + p + "_x_m," + p + "_y_m," + p + "_z_m";
+  stick += "\n";
+  for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+    stick += formatFullPrecision(r.time_s[f]);
+    for (double v : r.stickPoints_m[f]) stick += "," + formatFullPrecision(v);
+    stick += "\n";
+  }
+  writeFileAtomically(folder + "/stick_points.csv", stick);
+}
+
+std::string summaryCsv(const std::vector<JointSummary>& rows) {
+  std::string s = "lower_body,suit,joint,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,final_angle_deg\n";
+  for (const JointSummary& j : rows)
+    s += j.lowerBody + "," + j.suit + "," + j.joint + "," + formatFullPrecision(j.work.work_J) + "," +
+         formatFullPrecision(j.work.positiveWork_J) + "," + formatFullPrecision(j.work.negativeWork_J) + "," +
+         formatFullPrecision(j.maxTorque_Nm) + "," + formatFullPrecision(j.minTorque_Nm) + "," +
+         formatFullPrecision(j.finalAngle_deg) + "\n";
+  return s;
+}
+
+}  // namespace emusim
