@@ -231,8 +231,9 @@ def stick_figure(lower, data, number, out_dir):
     ylim = (min(ys) - pad, max(ys) + pad)
     ncol = len(STICK_TIMES_S)
     aspect = (xlim[1] - xlim[0]) / (ylim[1] - ylim[0])
-    panel_h = 2.6
-    panel_w = panel_h * min(max(aspect, 0.35), 2.0)
+    aspect = min(max(aspect, 0.35), 2.0)
+    panel_h = min(2.6, 14.0 / (ncol * aspect))  # at most ~16 in wide
+    panel_w = panel_h * aspect
     width, height = 1.0 + ncol * (panel_w + 0.15), 1.7 + len(suits) * (panel_h + 0.2)
     fig, axes = plt.subplots(len(suits), ncol, squeeze=False, sharex=True, sharey=True,
                              figsize=(width, height))
@@ -381,7 +382,8 @@ def main(argv):
         print(f"error: {e}", file=sys.stderr)
         return 1
     except OSError as e:  # e.g. a figure that cannot be saved
-        print(f"error: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"error: {where}{e.strerror or e}", file=sys.stderr)
         return 1
     return 0
 
