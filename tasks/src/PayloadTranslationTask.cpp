@@ -437,17 +437,26 @@ std::vector<std::vector<double>> PayloadTranslationTask::replayWithJointTorques(
   } reset{replay_};
   system.realize(s, SimTK::Stage::Velocity);
   SimTK::RungeKuttaMersonIntegrator integrator(system);
-  integrator.setAccuracy(1e-8);
+  integrator.setAccuracy(options_.integratorAccuracy);
   integrator.setConstraintTolerance(1e-10);
   SimTK::TimeStepper stepper(system, integrator);
-  stepper.initialize(s);
   std::vector<std::vector<double>> q;
-  for (double t : result.time_s) {
-    if (t > stepper.getState().getTime()) stepper.stepTo(t);
+  const std::function<void(const SimTK::State&)> record = [&](const SimTK::State& rec) {
+    if (q.size() >= result.time_s.size() || rec.getTime() < result.time_s[q.size()] - 1e-9) return;
     std::vector<double> row;
-    for (const HumanModel::Coordinate& c : m.getCoordinates()) row.push_back(stepper.getState().getQ()[c.q]);
-    q.push_back(row);
-  }
+    for (const HumanModel::Coordinate& c : m.getCoordinates()) row.push_back(rec.getQ()[c.q]);
+    q.push_back(std::move(row));
+  };
+  recorder_->setTarget(&record);  // reports are interpolated: steps are not cut at every frame
+  struct Detach {
+    const StateRecorder* rec;
+    ~Detach() { rec->setTarget(nullptr); }
+  } detach{recorder_};
+  stepper.initialize(s);
+  stepper.stepTo(result.time_s.back());
+  if (q.size() != result.time_s.size())
+    throw Error("payload task " + result.condition + ": the replay reported " + std::to_string(q.size()) + " of " +
+                std::to_string(result.time_s.size()) + " frames");
   return q;
 }
 

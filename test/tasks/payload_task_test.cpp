@@ -1,0 +1,197 @@
+// The payload translation task: path, constraints, postures, the inverse-dynamics round trip,
+// energy balance, convergence with the recording interval, symmetry, bad options.
+#include "emusim/Error.h"
+#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/StudyFiles.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <unistd.h>
+
+using namespace emusim;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Run {
+  std::unique_ptr<PayloadTranslationTask> task;
+  PayloadTaskResult result;
+};
+
+// Each condition is simulated once per test process (about a second each).
+const Run& run(LowerBody lower, bool suited, double interval = 0.01) {
+  static std::map<std::tuple<int, bool, double>, Run> cache;
+  auto key = std::make_tuple(static_cast<int>(lower), suited, interval);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    PayloadTaskOptions o;
+    o.lowerBody = lower;
+    o.suited = suited;
+    o.recordInterval_s = interval;
+    Run r;
+    r.task = std::make_unique<PayloadTranslationTask>(o);
+    r.result = r.task->run();
+    it = cache.emplace(key, std::move(r)).first;
+  }
+  return it->second;
+}
+
+double maxOf(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("Payload path: thesis eq. 3.16 and waypoints") {
+  const PayloadPath p = PayloadPath::sinusoidalVelocity(SimTK::Vec3(-2, 0, 0), 0.25, 10.0);
+  CHECK(p.displacement_G(10.0)[0] == Approx(-0.25).margin(1e-15));
+  CHECK(p.displacement_G(5.0)[0] == Approx(-0.125).margin(1e-15));
+  CHECK(p.velocity_G(5.0)[0] == Approx(-0.05).margin(1e-15));  // peak 2A, A = 0.025 m/s
+  CHECK(p.velocity_G(0.0).norm() == 0.0);
+  for (double t : {1.3, 4.0, 8.05}) {  // derivatives are exact: compare with central differences
+    const double h = 1e-5;
+    CHECK(p.velocity_G(t)[0] == Approx((p.displacement_G(t + h)[0] - p.displacement_G(t - h)[0]) / (2 * h)).margin(1e-9));
+    CHECK(p.acceleration_G(t)[0] == Approx((p.velocity_G(t + h)[0] - p.velocity_G(t - h)[0]) / (2 * h)).margin(1e-9));
+  }
+  const std::string file = "/tmp/emusim_waypoints_" + std::to_string(::getpid()) + ".csv";
+  std::ofstream(file) << "time_s,x_m,y_m,z_m\n0,1,0,0\n1,0.9,0,0\n2,0.8,0.1,0\n3,0.8,0.2,0\n4,0.7,0.2,0\n5,0.6,0.2,0\n";
+  const PayloadPath w = PayloadPath::fromWaypointFile(file);
+  CHECK(w.duration_s() == 5.0);
+  CHECK(w.displacement_G(2.0)[0] == Approx(-0.2).margin(1e-12));  // interpolating spline through the points
+  CHECK(w.displacement_G(2.0)[1] == Approx(0.1).margin(1e-12));
+  std::ofstream(file) << "time_s,x_m,y_m,z_m\n0,0,0,0\n1,0,0,0\n1,0,0,0\n";
+  CHECK_THROWS_WITH(PayloadPath::fromWaypointFile(file), Contains(file + ":4") && Contains("increase strictly"));
+  std::remove(file.c_str());
+  CHECK_THROWS_WITH(PayloadPath::sinusoidalVelocity(SimTK::Vec3(0), 0.25, 10), Contains("non-zero"));
+}
+
+TEST_CASE("Hands and payload follow the path with bounded constraint errors") {
+  for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
+    for (bool suited : {false, true}) {
+      const PayloadTaskResult& r = run(lower, suited).result;
+      INFO(r.condition);
+      REQUIRE(r.time_s.size() == 1001);
+      CHECK(r.payloadDisplacement_m.back() == Approx(0.25).margin(1e-9));
+      CHECK(maxOf(r.handPositionError_m) < 1e-3 * 1e-3);  // below 1 micrometre (issue: under 1 mm)
+      CHECK(maxOf(r.constraintError) < 1e-8);            // integrator constraint tolerance 1e-10
+      CHECK(maxOf(r.payloadResidual_N) < 1e-9);          // the drive is really removed
+    }
+}
+
+TEST_CASE("Rigid lower body: suited and unsuited postures are identical") {
+  const PayloadTaskResult& u = run(LowerBody::Rigid, false).result;
+  const PayloadTaskResult& s = run(LowerBody::Rigid, true).result;
+  double worst = 0;
+  for (std::size_t f = 0; f < u.time_s.size(); ++f)
+    for (std::size_t i = 0; i < u.coordinates.size(); ++i) worst = std::max(worst, std::abs(u.q_rad[f][i] - s.q_rad[f][i]));
+  // The hand path determines the arm posture; what is left is the integrators' error.
+  CHECK(worst < 1e-6);
+  // Locked joints did not move.
+  const std::size_t knee = coordinateIndex(u, "r_knee_flexion");
+  CHECK(std::abs(u.q_rad.back()[knee] - u.q_rad.front()[knee]) < 1e-12);
+}
+
+TEST_CASE("Inverse-dynamics round trip: forward dynamics driven by the torques reproduces the motion") {
+  for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
+    for (bool suited : {false, true}) {
+      const Run& r = run(lower, suited);
+      const auto q = r.task->replayWithJointTorques(r.result);
+      double worst = 0;
+      for (std::size_t f = 0; f < q.size(); ++f)
+        for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.result.q_rad[f][i]));
+      INFO(r.result.condition << ": max angle error " << worst << " rad");
+      // Torques are linear between 10 ms frames (error ~ dt^2/8 * torque'') and integrated open
+      // loop at accuracy 1e-8 over 10 s: observed 2e-6..8e-6 rad; 1e-4 rad = 0.006 deg.
+      CHECK(worst < 1e-4);
+    }
+}
+
+TEST_CASE("Unsuited rigid: the signed joint work balances the kinetic and passive elastic energy") {
+  const Run& run0 = run(LowerBody::Rigid, false);
+  const PayloadTaskResult& r = run0.result;
+  const HumanModel& m = run0.task->astronaut().model();
+  const std::size_t n = r.coordinates.size(), frames = r.time_s.size();
+  // Damping coefficient per coordinate (0 where there is no passive law).
+  std::vector<double> b(n, 0.0);
+  for (std::size_t k = 0; k < m.getPassiveJointLaws().size(); ++k)
+    b[m.getPassiveCoordinateIndices()[k]] = m.getPassiveJointLaws()[k].parameters().b_Nms_per_rad;
+  // Trapezoid on the frames: net joint power, muscle power (net minus passive), damping loss.
+  double net = 0, muscle = 0, damping = 0, worstNet = 0, worstMuscle = 0, peakKE = 0;
+  auto power = [&](std::size_t f, int which) {
+    double p = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = r.u_radPerS[f][i];
+      p += which == 0 ? r.jointTorque_Nm[f][i] * u
+                      : (which == 1 ? (r.jointTorque_Nm[f][i] - r.passiveTorque_Nm[f][i]) * u : b[i] * u * u);
+    }
+    return p;
+  };
+  for (std::size_t f = 1; f < frames; ++f) {
+    const double dt = r.time_s[f] - r.time_s[f - 1];
+    net += 0.5 * dt * (power(f, 0) + power(f - 1, 0));
+    muscle += 0.5 * dt * (power(f, 1) + power(f - 1, 1));
+    damping += 0.5 * dt * (power(f, 2) + power(f - 1, 2));
+    const double dKE = r.kineticEnergy_J[f] - r.kineticEnergy_J[0];
+    const double dPE = r.passiveElasticEnergy_J[f] - r.passiveElasticEnergy_J[0];
+    peakKE = std::max(peakKE, dKE);
+    // Zero gravity, no suit, non-working constraints: the net joint work is the kinetic energy
+    // gained; the muscles' part also fills the passive springs and pays the passive damping.
+    worstNet = std::max(worstNet, std::abs(net - dKE));
+    worstMuscle = std::max(worstMuscle, std::abs(muscle - (dKE + dPE + damping)));
+  }
+  INFO("peak kinetic energy " << peakKE << " J; balance errors net " << worstNet << " J, muscle " << worstMuscle << " J");
+  CHECK(peakKE > 1.0);  // the payload alone: 1/2 * 1200 kg * (0.05 m/s)^2 = 1.5 J at t = 5 s
+  // Trapezoid on a 10 ms grid of a smooth power: error ~ dt^2/12 * T * max|P''| < 1e-4 J here.
+  CHECK(worstNet < 1e-3);
+  CHECK(worstMuscle < 1e-3);
+}
+
+TEST_CASE("Work figures converge: halving the recording interval changes them by less than 1 %") {
+  for (bool suited : {false, true}) {
+    const PayloadTaskResult& a = run(LowerBody::Rigid, suited, 0.01).result;
+    const PayloadTaskResult& b = run(LowerBody::Rigid, suited, 0.005).result;
+    const auto sa = summarizeJoints(a, "rigid", suited ? "suited" : "unsuited");
+    const auto sb = summarizeJoints(b, "rigid", suited ? "suited" : "unsuited");
+    for (std::size_t j = 0; j < sa.size(); ++j) {
+      if (sa[j].work.work_J < 1e-3) continue;  // joints that do no work
+      INFO(a.condition << " " << sa[j].joint << ": " << sa[j].work.work_J << " J vs " << sb[j].work.work_J << " J");
+      CHECK(std::abs(sa[j].work.work_J - sb[j].work.work_J) < 0.01 * sb[j].work.work_J);
+    }
+  }
+}
+
+TEST_CASE("The split rule is symmetric for the symmetric task") {
+  const PayloadTaskResult& r = run(LowerBody::Compliant, true).result;
+  for (const char* joint : {"ankle_flexion", "knee_flexion", "hip_flexion", "shoulder_flexion", "elbow_flexion"}) {
+    const std::size_t ri = coordinateIndex(r, std::string("r_") + joint), li = coordinateIndex(r, std::string("l_") + joint);
+    double worst = 0, scale = 0;
+    for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+      worst = std::max(worst, std::abs(r.jointTorque_Nm[f][ri] - r.jointTorque_Nm[f][li]));
+      scale = std::max(scale, std::abs(r.jointTorque_Nm[f][ri]));
+    }
+    INFO(joint << ": max |right - left| " << worst << " N m of " << scale);
+    CHECK(worst < 1e-6 * std::max(1.0, scale));
+  }
+}
+
+TEST_CASE("Bad task options are rejected clearly") {
+  PayloadTaskOptions o;
+  o.recordInterval_s = 0.02;
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("recording interval"));
+  o = PayloadTaskOptions{};
+  o.path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 0.5, 10.0);  // push 0.5 m away: beyond reach
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("unreachable path") && Contains("r_hand"));
+  o = PayloadTaskOptions{};
+  o.payloadMass_kg = -5;
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("payload mass"));
+  o = PayloadTaskOptions{};
+  o.postureFile = "/nonexistent/posture.xml";
+  CHECK_THROWS_AS(PayloadTranslationTask(o), Error);
+}
