@@ -24,7 +24,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--no-replay] [--no-figures]\n"
+    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--no-replay] [--no-figures]\n"
     "\n"
     "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition\n"
     "and writes DIR/summary.csv, DIR/checks.csv, DIR/report.md, one folder per condition\n"
@@ -33,6 +33,7 @@ const char* kUsage =
     "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
     "                     compliant_suited (default: all four)\n"
     "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
+    "  --hold S           hold the payload still for S seconds before the pull (default 0, as the thesis)\n"
     "  --no-replay        skip the forward-dynamics round trip of the inverse-dynamics torques\n"
     "  --no-figures       do not call the plotting script\n";
 
@@ -58,7 +59,7 @@ std::string scriptPath() {
 int run(int argc, char** argv) {
   std::string dir;
   std::vector<std::string> conditions{"rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
-  double interval = 0.01;
+  double interval = 0.01, hold = 0.0;
   bool replay = true, figures = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -76,6 +77,11 @@ int run(int argc, char** argv) {
       char* end = nullptr;
       interval = std::strtod(v.c_str(), &end);
       if (v.empty() || *end || !(interval > 0) || interval > 0.01) throw Usage{"--interval must be a number in (0, 0.01], got '" + v + "'"};
+    } else if (a == "--hold") {
+      const std::string v = value();
+      char* end = nullptr;
+      hold = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end || !(hold >= 0) || !std::isfinite(hold)) throw Usage{"--hold must be a number >= 0, got '" + v + "'"};
     } else if (a == "--no-replay") replay = false;
     else if (a == "--no-figures") figures = false;
     else throw Usage{"unknown option '" + a + "'"};
@@ -97,6 +103,7 @@ int run(int argc, char** argv) {
   double simulation_s = 0, id_s = 0, replay_s = 0;
   emusim::PayloadTaskOptions base;
   base.recordInterval_s = interval;
+  base.hold_s = hold;
   std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
   for (const std::string& c : conditions) {
     emusim::PayloadTaskOptions o = base;
@@ -144,7 +151,8 @@ int run(int argc, char** argv) {
   setup << "Task: " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
         << base.payloadSize_m[0] << " x " << base.payloadSize_m[1] << " x " << base.payloadSize_m[2]
         << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
-        << interval << " s; Runge-Kutta-Merson, accuracy " << base.integratorAccuracy
+        << interval << " s; the pull starts " << (hold > 0 ? "after holding the payload still for " + std::to_string(hold) + " s" : std::string("from the thesis's initial posture at rest"))
+        << "; Runge-Kutta-Merson, accuracy " << base.integratorAccuracy
         << ". Joint torques: inverse dynamics with the hand/pelvis constraint multipliers chosen to minimise the sum of "
            "squared joint torques, no force left on the payload (drive removed); passive impedance is part of the joint "
            "torque, the suit is a load.\n";

@@ -71,8 +71,8 @@ private:
   mutable const std::function<void(const SimTK::State&)>* target_ = nullptr;
 };
 
-// Joint torques minus their passive part, tabulated per frame, linear in time between frames,
-// applied to the human coordinates. Disabled by default; only the round-trip replay switches it on. The table is
+// Joint torques minus their passive part, tabulated per frame, interpolated in time between
+// frames, applied to the human coordinates. Disabled by default; only the round-trip replay switches it on. The table is
 // set by the replay (not State data: it is the replay's input, like a controller's).
 class PayloadTranslationTask::ReplayTorques : public SimTK::Force::Custom::Implementation {
 public:
@@ -86,14 +86,24 @@ public:
     const std::size_t k = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()), t.size() - 1) - 1;
     const double w = (time - t[k]) / (t[k + 1] - t[k]);
+    // Cubic (Catmull-Rom) through the neighbouring frames, linear at the ends: O(dt^4) between
+    // frames for a smooth torque, where linear interpolation is O(dt^2).
+    const std::size_t k0 = k > 0 ? k - 1 : k, k3 = k + 2 < t.size() ? k + 2 : k + 1;
+    const double w2 = w * w, w3 = w2 * w;
+    const double c0 = -0.5 * w3 + w2 - 0.5 * w, c1 = 1.5 * w3 - 2.5 * w2 + 1, c2 = -1.5 * w3 + 2 * w2 + 0.5 * w,
+                 c3 = 0.5 * w3 - 0.5 * w2;
+    const bool cubic = k0 != k && k3 != k + 1;
     const auto& coords = model_.getCoordinates();
     // The passive element stays on in the replay (it is the astronaut's own stiffness and
     // damping, and its feedback keeps the open-loop replay stable), so only the rest of the
     // joint torque is tabulated: tau - tau_passive.
     const auto& tau = table_->jointTorque_Nm;
     const auto& passive = table_->passiveTorque_Nm;
-    for (std::size_t i = 0; i < coords.size(); ++i)
-      mobilityForces[coords[i].u] += (1 - w) * (tau[k][i] - passive[k][i]) + w * (tau[k + 1][i] - passive[k + 1][i]);
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      auto active = [&](std::size_t f) { return tau[f][i] - passive[f][i]; };
+      mobilityForces[coords[i].u] += cubic ? c0 * active(k0) + c1 * active(k) + c2 * active(k + 1) + c3 * active(k3)
+                                           : (1 - w) * active(k) + w * active(k + 1);
+    }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 

@@ -218,6 +218,10 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
         "1200 kg payload [M] and its box inertia [E]) and the minimum-norm split rule; it is the least estimate-dependent result.\n"
         "- **The split between the two hands and the two feet** is our documented rule (least squares of joint torques), "
         "not the thesis's (its rule is not stated); it is symmetric for this symmetric task.\n"
+        "- **Start-up transient** (compliant lower body): the thesis's initial posture is not an equilibrium of the "
+        "estimated passive joints (and of the suit), so the body starts moving at t = 0 with large accelerations; the "
+        "first frames' joint torques and the maxima of the summary include that transient. `--hold S` lets the body settle "
+        "first, at the price of a posture far from the thesis's.\n"
         "- **Posture mapping**: the thesis's initial angles are mapped to our coordinates (models/astronaut/initial_posture.xml); "
         "in the rigid case the shoulder's axial rotation is held to remove the arms' redundancy.\n";
   return md;

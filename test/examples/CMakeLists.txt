@@ -3,3 +3,12 @@ add_test(NAME examples.elbow_hysteresis_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elbow_hysteresis_example_test.sh
           $<TARGET_FILE:elbow_hysteresis_test> $<TARGET_FILE:hysteresis_trace>
           ${PROJECT_SOURCE_DIR}/examples/plot_elbow_hysteresis.py ${CMAKE_CURRENT_BINARY_DIR}/elbow)
+
+if(TARGET spartan_payload)
+  add_test(NAME examples.spartan_payload
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spartan_payload_example_test.sh
+            $<TARGET_FILE:spartan_payload> ${CMAKE_CURRENT_BINARY_DIR}/spartan)
+endif()
+# The plotting script on a small synthetic fixture (copied: the script writes DIR/figures).
+add_test(NAME examples.plot_spartan_payload_fixture
+  COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture' && cp -r '${PROJECT_SOURCE_DIR}/test/data/spartan_fixture' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/examples/plot_spartan_payload.py' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture'")

@@ -24,15 +24,16 @@ struct Run {
 };
 
 // Each condition is simulated once per test process (about a second each).
-const Run& run(LowerBody lower, bool suited, double interval = 0.01) {
-  static std::map<std::tuple<int, bool, double>, Run> cache;
-  auto key = std::make_tuple(static_cast<int>(lower), suited, interval);
+const Run& run(LowerBody lower, bool suited, double interval = 0.01, double hold = 0.0) {
+  static std::map<std::tuple<int, bool, double, double>, Run> cache;
+  auto key = std::make_tuple(static_cast<int>(lower), suited, interval, hold);
   auto it = cache.find(key);
   if (it == cache.end()) {
     PayloadTaskOptions o;
     o.lowerBody = lower;
     o.suited = suited;
     o.recordInterval_s = interval;
+    o.hold_s = hold;
     Run r;
     r.task = std::make_unique<PayloadTranslationTask>(o);
     r.result = r.task->run();
@@ -99,16 +100,21 @@ TEST_CASE("Rigid lower body: suited and unsuited postures are identical") {
 }
 
 TEST_CASE("Inverse-dynamics round trip: forward dynamics driven by the torques reproduces the motion") {
+  // Compliant runs hold the payload still for 2 s first: started from the thesis's posture, the
+  // passive body is released out of equilibrium and its start-up transient is faster than the
+  // 10 ms frames can resolve, which no replay of sampled torques can follow (checks.csv of the
+  // study reports that case: about 0.1 deg for compliant suited).
   for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
     for (bool suited : {false, true}) {
-      const Run& r = run(lower, suited);
+      const Run& r = run(lower, suited, 0.01, lower == LowerBody::Compliant ? 2.0 : 0.0);
       const auto q = r.task->replayWithJointTorques(r.result);
       double worst = 0;
       for (std::size_t f = 0; f < q.size(); ++f)
         for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.result.q_rad[f][i]));
       INFO(r.result.condition << ": max angle error " << worst << " rad");
-      // Torques are linear between 10 ms frames (error ~ dt^2/8 * torque'') and integrated open
-      // loop at accuracy 1e-8 over 10 s: observed 2e-6..8e-6 rad; 1e-4 rad = 0.006 deg.
+      // Torques are cubic between 10 ms frames and integrated open loop (accuracy 1e-6) over
+      // 10 s, with the passive law acting on the replayed state: observed 2e-7..9e-5 rad;
+      // 1e-4 rad = 0.006 deg.
       CHECK(worst < 1e-4);
     }
 }

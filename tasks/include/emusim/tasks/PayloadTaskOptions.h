@@ -26,10 +26,12 @@ struct PayloadTaskOptions {
   SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (data-sources.md 5)
   double recordInterval_s = 0.01;                 // states recorded every 10 ms
   double integratorAccuracy = 1e-6;               // Runge-Kutta-Merson relative accuracy
-  // The astronaut first holds the payload still for this long (t < 0, not recorded), so that the
-  // free joints settle under passive impedance and the suit instead of starting the pull out of
-  // equilibrium (which shows as a torque spike at t = 0). The thesis starts at t = 0 directly.
-  double hold_s = 2.0;
+  // The astronaut may first hold the payload still for this long (t < 0, not recorded), letting
+  // the free joints settle under passive impedance and the suit. Default 0, as the thesis: the
+  // pull starts from its initial posture at rest. With the estimated passive biases that posture
+  // is not an equilibrium, so a compliant lower body shows a start-up transient (large torques in
+  // the first frames); holding removes it but lets the posture drift far from the thesis's.
+  double hold_s = 0.0;
   std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
   std::string suitFile;                           // empty: models/emu/suit.csv
 };

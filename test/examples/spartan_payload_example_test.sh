@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Runs the spartan_payload example (the README's main job) end to end and checks its files;
+# then checks that bad options get one 'error:' line, a non-zero exit and no results.
+# usage: spartan_payload_example_test.sh EXAMPLE SCRATCH_DIR
+set -uo pipefail
+example=$1 dir=$2
+rm -rf "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+"$example" --output "$dir/study" || fail "the study exited non-zero"
+for f in summary.csv checks.csv report.md; do [[ -s "$dir/study/$f" ]] || fail "$f missing"; done
+[[ "$(head -1 "$dir/study/summary.csv")" == \
+   "lower_body,suit,joint,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,final_angle_deg" ]] || fail "summary header"
+# 4 conditions x 7 joints (six reported + lumbar).
+[[ "$(($(wc -l < "$dir/study/summary.csv") - 1))" -eq 28 ]] || fail "summary rows"
+for c in rigid_unsuited rigid_suited compliant_unsuited compliant_suited; do
+  for f in coordinates.mot inverse_dynamics.sto cumulative_work.csv stick_points.csv; do
+    [[ -s "$dir/study/$c/$f" ]] || fail "$c/$f missing"
+  done
+  grep -q "^inDegrees=yes" "$dir/study/$c/coordinates.mot" || fail "$c: .mot not in degrees"
+  grep -q "r_elbow_flexion_moment" "$dir/study/$c/inverse_dynamics.sto" || fail "$c: no _moment columns"
+done
+# Self-checks: payload moved 0.25 m and hands within 1 mm in every condition; the replay ran
+# (its accuracy is asserted in tasks_tests; here only that it is small: under 1 deg).
+awk -F, 'NR > 1 { if (($3 - 0.25) ^ 2 > 1e-18 || $4 > 1 || $7 < 0 || $7 > 1) { print "FAIL: checks " $0; bad = 1 } }
+         END { exit bad }' "$dir/study/checks.csv" || failures=$((failures + 1))
+for t in "Table 4.1" "Table 4.2" "Table 4.3" "Qualitative findings"; do grep -q "$t" "$dir/study/report.md" || fail "report lacks $t"; done
+for f in figure_4_3_rigid_stick_figures figure_4_4_rigid_joint_angles figure_4_5_rigid_joint_torques \
+         figure_4_6_rigid_cumulative_work figure_4_7_compliant_stick_figures figure_4_8_compliant_joint_angles \
+         figure_4_9_compliant_joint_torques figure_4_10_compliant_cumulative_work; do
+  [[ "$(head -c 4 "$dir/study/figures/$f.png" 2>/dev/null | tail -c 3)" == "PNG" ]] || fail "$f.png"
+done
+
+expect_error() {  # expect_error NAME PATTERN ARGS...
+  local name=$1 pattern=$2
+  shift 2
+  rm -rf "$dir/bad"
+  "$example" "$@" > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$?
+  [[ $rc -ne 0 ]] || fail "$name: exit code 0"
+  [[ "$(grep -c . "$dir/stderr")" -eq 1 ]] || fail "$name: expected one stderr line, got: $(cat "$dir/stderr")"
+  grep -q "^error: .*$pattern" "$dir/stderr" || fail "$name: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
+  [[ ! -e "$dir/bad/summary.csv" ]] || fail "$name: a summary was written"
+}
+expect_error "no output" "--output DIR is required" --conditions rigid_suited
+expect_error "unknown condition" "unknown condition 'floating_suited'" --output "$dir/bad" --conditions floating_suited
+expect_error "bad interval" "--interval must be a number in (0, 0.01]" --output "$dir/bad" --interval 0.05
+expect_error "unknown option" "unknown option '--speed'" --output "$dir/bad" --speed 2
+"$example" --help | grep -q "usage: spartan_payload" || fail "--help"
+if [[ $failures -ne 0 ]]; then echo "$failures check(s) failed"; exit 1; fi
+echo "spartan_payload example passed"
