@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # emusim quick start: installs missing Debian 12 packages, builds in Release, then
-#   run   - runs the main job (the elbow hysteresis test of thesis section 4.1)
+#   run   - runs the main job: the Spartan payload study (thesis sections 3.3.2 and 4.2), four
+#           conditions, into results/spartan_payload/
 #   test  - runs the whole CTest suite
 # Environment: EMUSIM_BUILD_DIR (default ./build), EMUSIM_WERROR=ON|OFF (default OFF).
 set -euo pipefail
@@ -27,9 +28,7 @@ build=${EMUSIM_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
 cmake --build "$build" -j"$(nproc)"
 if [[ "$mode" == run ]]; then
-  out="$root/results/elbow_hysteresis_test"
-  "$build/bin/elbow_hysteresis_test" --output-dir "$out"
-  /usr/bin/python3 "$root/examples/plot_elbow_hysteresis.py" "$out"
+  "$build/bin/spartan_payload" --output "$root/results/spartan_payload"
 else
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 fi

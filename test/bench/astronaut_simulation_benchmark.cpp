@@ -11,15 +11,22 @@ namespace {
 
 using namespace emusim;
 
-void simulate(benchmark::State& state, bool suited) {
+// suited: suit mass and suit joint torques; massOnly: the suit's mass bodies without its torques
+// (isolates what the SuitJointForce elements and their events cost).
+void simulate(benchmark::State& state, bool suited, bool massOnly = false) {
   AstronautOptions options;
   options.suited = suited;
+  options.suited = suited && !massOnly;
   const auto astronaut = Astronaut::build(options);
-  const HumanModel& m = astronaut->model();
+  // Mass only: the suited HumanModel (EMU bodies) without Astronaut's suit joint forces.
+  AstronautOptions massOptions;
+  massOptions.suited = true;
+  const auto massModel = massOnly ? HumanModel::makeAstronaut(massOptions) : nullptr;
+  const HumanModel& m = massOnly ? *massModel : astronaut->model();
   SimTK::State start = m.getDefaultState();
   m.applyPosture(start, Posture::readFile(modelFile("astronaut/initial_posture.xml")));
   for (const char* c : {"r_elbow_flexion", "l_elbow_flexion"}) m.setQ(start, c, 0.7);
-  astronaut->initializeSuit(start);
+  if (!massOnly) astronaut->initializeSuit(start);
   for (const char* c : {"r_elbow_flexion", "l_elbow_flexion", "r_shoulder_flexion", "l_shoulder_flexion"})
     start.updU()[m.getCoordinate(c).u] = 0.5;  // rad/s
   const double accuracy = static_cast<double>(state.range(0)) * 1e-6;
@@ -32,7 +39,8 @@ void simulate(benchmark::State& state, bool suited) {
     ts.stepTo(10.0);
     steps = integ.getNumStepsTaken();
     reversals = 0;
-    for (const SuitJointForce* f : astronaut->suitJoints()) reversals += static_cast<int>(f->getHistory(ts.getState()).size()) - 1;
+    if (!massOnly)
+      for (const SuitJointForce* f : astronaut->suitJoints()) reversals += static_cast<int>(f->getHistory(ts.getState()).size()) - 1;
     benchmark::DoNotOptimize(ts.getState().getQ()[0]);
   }
   state.counters["steps"] = steps;
@@ -41,8 +49,10 @@ void simulate(benchmark::State& state, bool suited) {
 
 void BM_Astronaut10s_Unsuited(benchmark::State& s) { simulate(s, false); }
 void BM_Astronaut10s_Suited(benchmark::State& s) { simulate(s, true); }
+void BM_Astronaut10s_SuitMassOnly(benchmark::State& s) { simulate(s, true, true); }
 BENCHMARK(BM_Astronaut10s_Unsuited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Astronaut10s_Suited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Astronaut10s_SuitMassOnly)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
