@@ -62,14 +62,14 @@ SimTK::Vec3 PayloadPath::displacement_G(double t) const {
 }
 
 SimTK::Vec3 PayloadPath::velocity_G(double t) const {
-  if (t <= 0 || t >= duration_s_) return SimTK::Vec3(0);
+  if (t < 0 || t > duration_s_) return SimTK::Vec3(0);  // at rest before and after the path
   if (kind_ == Kind::Waypoints) return spline_.calcDerivative(std::vector<int>{0}, timeVector(t));
   const double w = 2 * SimTK::Pi / duration_s_;
   return direction_G_ * (distance_m_ / duration_s_) * (1 - std::cos(w * t));
 }
 
 SimTK::Vec3 PayloadPath::acceleration_G(double t) const {
-  if (t <= 0 || t >= duration_s_) return SimTK::Vec3(0);
+  if (t < 0 || t > duration_s_) return SimTK::Vec3(0);  // at rest before and after the path
   if (kind_ == Kind::Waypoints) return spline_.calcDerivative(std::vector<int>{0, 0}, timeVector(t));
   const double w = 2 * SimTK::Pi / duration_s_;
   return direction_G_ * (distance_m_ / duration_s_) * w * std::sin(w * t);
