@@ -86,11 +86,11 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
         throw Error(s.name_ + ": invalid reversal-curve family: the curve from " + detail::degreesText(s.node_rad_[i]) +
                     " deg rises above the increasing branch at " + detail::degreesText(s.node_rad_[j]) +
                     " deg (E = " + std::to_string(e) + " N m < 0)");
-      if (i + 1 < n) {
+      if (i + 1 < n) {  // square cell alpha i..i+1, beta j..j+1 (j + 1 <= i: inside the triangle)
         const double mixed = s.nodeValue_Nm(i + 1, j + 1) - s.nodeValue_Nm(i + 1, j) -
                              s.nodeValue_Nm(i, j + 1) + s.nodeValue_Nm(i, j);
-        if (j + 1 <= i) s.minMixedDifference_Nm_ = std::min(s.minMixedDifference_Nm_, mixed);
-        if (j + 1 <= i && mixed < -tol)
+        s.minMixedDifference_Nm_ = std::min(s.minMixedDifference_Nm_, mixed);
+        if (mixed < -tol)
           throw Error(s.name_ + ": invalid reversal-curve family: negative Preisach density "
                       "(validity rule of thesis eq. 3.11) in the cell alpha " +
                       detail::degreesText(s.node_rad_[i]) + ".." + detail::degreesText(s.node_rad_[i + 1]) + " deg, beta " +
@@ -99,6 +99,16 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
                       "at higher angles must be flatter there");
       }
     }
+  }
+  // Monotone major branches: with the mixed differences >= 0 they make every leg monotone
+  // (rising legs never lose torque, falling legs never gain it).
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (s.nodeValue_Nm(i + 1, 0) < s.nodeValue_Nm(i, 0) - tol)
+      throw Error(s.name_ + ": the increasing branch falls between " + detail::degreesText(s.node_rad_[i]) + " and " +
+                  detail::degreesText(s.node_rad_[i + 1]) + " deg: rising legs would lose torque");
+    if (s.nodeValue_Nm(n - 1, i) < s.nodeValue_Nm(n - 1, i + 1) - tol)
+      throw Error(s.name_ + ": the decreasing branch falls between " + detail::degreesText(s.node_rad_[i]) + " and " +
+                  detail::degreesText(s.node_rad_[i + 1]) + " deg: falling legs would gain torque");
   }
   if (s.smooth_) s.buildSmoothCells();
   else s.buildBilinearCells();

@@ -55,6 +55,7 @@ PreisachHistory PreisachModel::makeHistory(InitialBranch branch, double angle_ra
 }
 
 double PreisachModel::torque_Nm(const PreisachHistory& h, double angle_rad) const {
+  if (std::isnan(angle_rad)) return angle_rad;  // propagate; never index the surface with NaN
   const double u = clamp(angle_rad);
   const std::vector<double>& p = h.turningPoint_rad_;
   const std::vector<double>& v = h.turningTorque_Nm_;

@@ -55,7 +55,12 @@ void SuitJointForce::initializeHistory(SimTK::State& state) const {
     throw Error("suit joint '" + joint_.name + "': coordinate index " + std::to_string(qIndex_) +
                 " is not a q = u coordinate of its mobilizer");
   const double theta = joint_.sign * mobod_.getOneQ(state, qIndex_) + joint_.offset_rad;
-  setHistory(state, joint_.model->makeHistory(joint_.initialBranch, theta));
+  PreisachHistory h = joint_.model->makeHistory(joint_.initialBranch, theta);
+  // Already moving against the initial branch: the witness starts negative and would never
+  // fire, so the start is a reversal now.
+  const double rate = joint_.sign * mobod_.getOneU(state, qIndex_);
+  if ((h.rising() ? rate : -rate) < 0.0) joint_.model->recordReversal(h, theta);
+  setHistory(state, h);
 }
 
 void SuitJointForce::recordReversal(SimTK::State& state) const {

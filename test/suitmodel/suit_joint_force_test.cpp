@@ -210,6 +210,32 @@ TEST_CASE("A joint starting at rest that first moves against its initial branch 
   CHECK(std::abs(h2.turningPoints_rad()[2] - rad(40)) < 1e-6);
 }
 
+TEST_CASE("A joint already moving against its initial branch starts with a reversal") {
+  // Ascending history at 100 deg but u0 = -1 rad/s: the first leg is a falling one.
+  Arm arm(elbowJoint(), 9.81);
+  SimTK::State s = arm.system.getDefaultState();
+  arm.elbow.setOneQ(s, 0, rad(100));
+  arm.elbow.setOneU(s, 0, -1.0);
+  arm.system.realize(s, SimTK::Stage::Velocity);
+  arm.suit->initializeHistory(s);
+  REQUIRE(!arm.suit->getHistory(s).rising());
+  const PreisachModel& m = *arm.suit->joint().model;
+  PreisachHistory standalone = m.makeHistory(InitialBranch::Ascending, rad(100));
+  SimTK::RungeKuttaMersonIntegrator integ(arm.system);
+  integ.setAccuracy(1e-9);
+  SimTK::TimeStepper ts(arm.system, integ);
+  ts.initialize(s);
+  double worst = 0;
+  for (double t = 0.01; t < 0.3; t += 0.01) {  // the first (falling) leg only
+    ts.stepTo(t);
+    const SimTK::State& st = ts.getState();
+    arm.system.realize(st, SimTK::Stage::Velocity);
+    REQUIRE(arm.suit->getAngleRate_radPerS(st) < 0);
+    worst = std::max(worst, std::abs(arm.suit->getSuitTorque_Nm(st) - m.advance(standalone, arm.suit->getAngle_rad(st))));
+  }
+  CHECK(worst < 1e-9);  // same reversal (at the start), same angles: round-off only
+}
+
 TEST_CASE("A free swing loses exactly the energy the suit's hysteresis and damping absorb") {
   for (double damping : {0.0, 10.0}) {
     Arm arm(elbowJoint(damping), 9.81);

@@ -57,6 +57,12 @@ TEST_CASE("A family breaking the validity rule is rejected, naming the cell") {
                     Contains("late_loop") && Contains("negative Preisach density"));
 }
 
+TEST_CASE("A loop whose increasing branch falls is rejected (rising legs would lose torque)") {
+  const MajorLoop loop = MajorLoop::fromTable("dip", {0, 10, 20, 30}, {0, 6, 4, 10}, {0, 1, 2, 10});
+  CHECK_THROWS_WITH(EverettSurface::fromFamily(TransitionFamily::generate(loop)),
+                    Contains("dip") && Contains("increasing branch falls"));
+}
+
 TEST_CASE("Family options out of range are rejected") {
   const MajorLoop loop = MajorLoop::fromCsvFile(test::shippedLoop("elbow"));
   FamilyOptions o;

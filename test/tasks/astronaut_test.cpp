@@ -84,7 +84,10 @@ TEST_CASE("A suited astronaut swings freely with its suit joints reversing") {
   const SuitJointForce* elbow = suited->findSuitJoint("r_elbow_flexion");
   REQUIRE(elbow != nullptr);
   CHECK(std::isfinite(elbow->getAngle_rad(end)));
-  CHECK(elbow->getAbsorbedWork_J(end) != 0.0);
+  // Damping only dissipates; the hysteresis work on an open path may have either sign (the suit
+  // also stores energy elastically), it is non-negative only over closed cycles.
+  CHECK(elbow->getDampingWork_J(end) > 0.0);
+  CHECK(elbow->getHysteresisWork_J(end) != 0.0);
   std::size_t reversals = 0;
   for (const SuitJointForce* f : suited->suitJoints()) reversals += f->getHistory(end).size() - 1;
   CHECK(reversals >= 1);

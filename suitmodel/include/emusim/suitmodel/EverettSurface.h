@@ -23,7 +23,11 @@ public:
   // violates the rule: every square cell's mixed difference
   //   E(a1, b1) - E(a1, b0) - E(a0, b1) + E(a0, b0) >= 0
   // (the thesis's mu >= 0, eq. 3.11, in its mirrored half-plane; it is what makes every
-  // minor loop clockwise, hence passive) and E >= 0 (reversal curves inside the loop).
+  // minor loop clockwise, hence passive), E >= 0 (reversal curves inside the loop), and both
+  // major branches rising (so every leg is monotone). These guarantee passivity and monotone
+  // legs for the Bilinear cells; SmoothMonotone cells keep the node values and monotonicity
+  // along grid lines but NOT the sign of the mixed derivative inside a cell, so they can make
+  // small minor loops non-passive (see SurfaceOptions).
   static EverettSurface fromFamily(const TransitionFamily& family, const SurfaceOptions& options = {});
 
   // E(alpha, beta) in N m; arguments are clamped to [min, max]; alpha < beta gives

@@ -26,7 +26,7 @@ public:
   bool rising() const { return turningPoint_rad_.size() % 2 == 1; }
   // The input the history was last advanced to (rad).
   double input_rad() const { return input_rad_; }
-  // Most turning points kept (>= 2); see PreisachModel for the policy when full.
+  // Most turning points kept (>= 3); see PreisachModel for the policy when full.
   std::size_t capacity() const { return capacity_; }
 
   bool operator==(const PreisachHistory& other) const {

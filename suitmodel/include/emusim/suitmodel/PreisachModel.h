@@ -12,9 +12,9 @@
 //   that previous turning point instead, so chatter never grows the history. The torque
 //   then jumps by at most 2 E(previous + tolerance, previous) (small: about tolerance
 //   times the reversal-curve slope).
-// - Capacity: at most `capacity` turning points. Recording one more first forgets the
-//   innermost (newest, hence smallest) completed minor loop: the output can jump by at most
-//   the Everett value of that loop.
+// - Capacity: at most `capacity` turning points (>= 3). Recording one more first forgets the
+//   newest maximum/minimum pair before the current leg (the innermost, hence smallest, pair of
+//   extrema): the output can jump by at most the Everett value of that pair.
 // - Wiping-out: an input that passes a previous extremum erases every turning point it
 //   dominates (any nesting depth). Inputs outside [min, max] saturate.
 #include "emusim/suitmodel/EverettSurface.h"
@@ -29,7 +29,7 @@ namespace emusim {
 
 struct HistoryOptions {
   double reversalTolerance_rad = 1e-6;  // ~5.7e-5 deg: below any measurable joint motion
-  std::size_t capacity = 64;            // turning points (>= 2); MSL's Preisach uses 100
+  std::size_t capacity = 64;            // turning points (>= 3); MSL's Preisach uses 100
 };
 
 class PreisachModel {
@@ -50,6 +50,7 @@ public:
   // Suit torque at `angle_rad` for a history whose input moved there monotonically from
   // history.input_rad() (in the history's current direction). Cost independent of the
   // history length; passing k dominated extrema costs O(k). Does not change the history.
+  // A NaN angle gives NaN.
   double torque_Nm(const PreisachHistory& history, double angle_rad) const;
 
   // Moves the input to `angle_rad`: a change of direction records history.input_rad() as a

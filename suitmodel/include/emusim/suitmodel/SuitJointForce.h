@@ -7,7 +7,8 @@
 // sign; so copying a State copies the suit's memory. Between events the torque is a smooth
 // function of the state within an Everett cell.
 //
-// Two continuous state variables (z) integrate the work the joint does on the suit:
+// Two continuous state variables (z) integrate the work the joint does on the suit (their
+// derivatives are set at Stage::Acceleration):
 // hysteresis work int f * thetadot dt (the part stored or dissipated by the hysteretic
 // element) and damping work int c * thetadot^2 dt (always dissipated).
 //
@@ -28,8 +29,9 @@ public:
   static const SuitJointForce& addTo(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
                                      const SimTK::MobilizedBody& mobod, int qIndex, const SuitJoint& joint);
 
-  // Sets the history on the joint's initial branch at the joint's current angle. Call it
-  // after setting the initial q (a joint starting at rest fires no event of its own).
+  // Sets the history on the joint's initial branch at the joint's current angle; if the joint
+  // is already moving against that branch, the start is recorded as a reversal. Call it after
+  // setting the initial q and u (a joint starting at rest fires no event of its own).
   void initializeHistory(SimTK::State& state) const;
   void setHistory(SimTK::State& state, const PreisachHistory& history) const;
   // The stored history: as of the last reversal. Extrema the angle has passed since then are
@@ -46,6 +48,8 @@ public:
   double getGeneralizedForce_Nm(const SimTK::State& state) const;
   double getHysteresisWork_J(const SimTK::State& state) const;    // int f thetadot dt
   double getDampingWork_J(const SimTK::State& state) const;       // int c thetadot^2 dt
+  // Total work done on the suit joint so far. The damping part is always >= 0; the hysteresis
+  // part is >= 0 over closed cycles only (the suit also stores and returns energy elastically).
   double getAbsorbedWork_J(const SimTK::State& state) const { return getHysteresisWork_J(state) + getDampingWork_J(state); }
 
   const SuitJoint& joint() const { return joint_; }

@@ -10,7 +10,11 @@ enum class SurfaceInterpolation {
   Bilinear,
   // C1 bicubic Hermite cells whose node slopes are the shape-preserving Fritsch-Butland slopes
   // along each grid line (thesis section 5.1's recommended improvement): smooth torque slopes,
-  // no overshoot and monotone along every grid line where the node values are.
+  // no overshoot and monotone along every grid line where the node values are. Caveat: with
+  // zero twist the mixed derivative can change sign inside a cell even where every node mixed
+  // difference is >= 0, so passivity of small minor loops is NOT guaranteed (a synthetic family
+  // gave -3e-3 J on a 4-degree loop; the shipped loops dip by ~5e-9 N m). Use Bilinear where
+  // passivity must hold exactly.
   SmoothMonotone,
 };
 
