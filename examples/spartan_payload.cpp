@@ -139,13 +139,16 @@ int run(int argc, char** argv) {
         for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.q_rad[f][i]));
       out.replayMaxAngleError_deg = worst * emusim::kDegPerRad;
     }
-    const std::string folder = dir + "/" + c;
-    std::filesystem::create_directories(folder, ec);
-    emusim::writeConditionFiles(r, folder);
     summary.insert(summary.end(), out.joints.begin(), out.joints.end());
     std::printf("\r  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", c.c_str(),
                 r.integratorSteps, r.simulationWall_s, r.inverseDynamicsWall_s);
     outcomes.push_back(std::move(out));
+  }
+  // Files only once every condition has run: a failure leaves no partial study behind.
+  for (std::size_t k = 0; k < conditions.size(); ++k) {
+    const std::string folder = dir + "/" + conditions[k];
+    std::filesystem::create_directories(folder, ec);
+    emusim::writeConditionFiles(results[k], folder);
   }
   std::ostringstream setup;
   setup << "Task: " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "

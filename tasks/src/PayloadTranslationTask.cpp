@@ -86,8 +86,9 @@ public:
     const std::size_t k = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()), t.size() - 1) - 1;
     const double w = (time - t[k]) / (t[k + 1] - t[k]);
-    // Cubic (Catmull-Rom) through the neighbouring frames, linear at the ends: O(dt^4) between
-    // frames for a smooth torque, where linear interpolation is O(dt^2).
+    // Cubic (Catmull-Rom) through the neighbouring frames, linear at the ends: O(dt^3) between
+    // frames for a smooth torque, where linear interpolation is O(dt^2); it can overshoot where
+    // the torque has a kink (a suit reversal).
     const std::size_t k0 = k > 0 ? k - 1 : k, k3 = k + 2 < t.size() ? k + 2 : k + 1;
     const double w2 = w * w, w3 = w2 * w;
     const double c0 = -0.5 * w3 + w2 - 0.5 * w, c1 = 1.5 * w3 - 2.5 * w2 + 1, c2 = -1.5 * w3 + 2 * w2 + 0.5 * w,
@@ -120,6 +121,13 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadTaskOptions& options
       throw Error("payload task: payload box sizes must be > 0 m");
   if (!(options_.recordInterval_s > 0) || options_.recordInterval_s > 0.01 + 1e-15)
     throw Error("payload task: the recording interval must be in (0, 0.01] s");
+  {
+    const double frames = options_.path.duration_s() / options_.recordInterval_s;
+    if (std::abs(frames - std::round(frames)) > 1e-9 * std::max(1.0, frames))
+      throw Error("payload task: the recording interval " + std::to_string(options_.recordInterval_s) +
+                  " s does not divide the path's duration " + std::to_string(options_.path.duration_s()) +
+                  " s (so the last frame would miss the end of the path)");
+  }
   if (!(options_.integratorAccuracy > 0) || options_.integratorAccuracy > 1e-2)
     throw Error("payload task: integrator accuracy must be in (0, 1e-2]");
   if (!(options_.hold_s >= 0) || !std::isfinite(options_.hold_s)) throw Error("payload task: hold time must be >= 0 s");
@@ -434,6 +442,9 @@ std::vector<std::vector<double>> PayloadTranslationTask::replayWithJointTorques(
   const HumanModel& m = astronaut_->model();
   const SimTK::MultibodySystem& system = m.getSystem();
   const SimTK::SimbodyMatterSubsystem& matter = m.getMatter();
+  if (result.coordinates.size() != static_cast<std::size_t>(m.getNumCoordinates()) || result.time_s.size() < 2 ||
+      result.jointTorque_Nm.size() != result.time_s.size() || result.passiveTorque_Nm.size() != result.time_s.size())
+    throw Error("payload task: the result to replay does not come from this task's model");
   SimTK::State s = stateAtStart();
   for (const HumanModel::Coordinate& c : m.getCoordinates()) matter.getMobilizedBody(c.mobod).unlock(s);
   for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) matter.getConstraint(cx).enable(s);

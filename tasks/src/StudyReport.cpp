@@ -35,9 +35,11 @@ const JointSummary& joint(const ConditionOutcome& c, const std::string& name) {
   throw Error("payload study report: no joint '" + name + "'");
 }
 
-double jointWork(const ConditionOutcome& c, const std::string& name) {
+// "total" is what the thesis's table sums: shoulder and elbow (Table 4.1), the six joints (4.3).
+double jointWork(const ConditionOutcome& c, const std::string& name, const std::string& table = "4.3") {
   if (name != "total") return joint(c, name).work.work_J;
   double sum = 0;
+  if (table == "4.1") return joint(c, "shoulder").work.work_J + joint(c, "elbow").work.work_J;
   for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"}) sum += joint(c, j).work.work_J;
   return sum;
 }
@@ -80,7 +82,7 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
     const auto tu = thesisWork.column("unsuited_work_J"), ts = thesisWork.column("suited_work_J");
     for (std::size_t r = 0; r < thesisWork.rowCount(); ++r) {
       if (t[r] != table) continue;
-      const double eu = jointWork(*u, j[r]), es = jointWork(*s, j[r]);
+      const double eu = jointWork(*u, j[r], table), es = jointWork(*s, j[r], table);
       const auto premium = [](double a, double b) { return a >= b ? percent(a, b) + " (suited)" : percent(b, a) + " (unsuited)"; };
       md += "| " + j[r] + " | " + fmt(tu[r]) + " | " + fmt(ts[r]) + " | " + premium(ts[r], tu[r]) + " | " + fmt(eu) + " | " +
             fmt(es) + " | " + premium(es, eu) + " |\n";
@@ -95,17 +97,15 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
   const ConditionOutcome* cu = find(outcomes, "compliant", "unsuited");
   const ConditionOutcome* cs = find(outcomes, "compliant", "suited");
   if (cu && cs) {
-    const char* six[] = {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"};
+    // Compared at the thesis's instant, t = 8.05 s of the 10 s pull (deceleration phase), which
+    // also keeps clear of a start-up transient at t = 0.
+    const auto& times = cu->result->time_s;
+    const double target = 0.805 * times.back();
     std::size_t best = 0;
-    double bestSum = -1;
-    const std::size_t frames = std::min(joint(*cu, "ankle").torque_Nm.size(), joint(*cs, "ankle").torque_Nm.size());
-    for (std::size_t f = 0; f < frames; ++f) {
-      double sum = 0;
-      for (const char* n : six) sum += std::abs(joint(*cs, n).torque_Nm[f] - joint(*cu, n).torque_Nm[f]);
-      if (sum > bestSum) bestSum = sum, best = f;
-    }
-    md += "Thesis: at t = 8.05 s (deceleration). emusim: at t = " + fmt(cu->result->time_s[best]) +
-          " s, the instant of the largest summed |tau_suited - tau_unsuited| over the six joints.\n\n";
+    for (std::size_t f = 0; f < times.size(); ++f)
+      if (std::abs(times[f] - target) < std::abs(times[best] - target)) best = f;
+    md += "Both at t = " + fmt(times[best]) + " s, the thesis's instant of peak differential (t = 8.05 s, deceleration); "
+          "differential = (larger - smaller) / smaller of |torque|.\n\n";
     md += "| joint | thesis larger | thesis differential | emusim larger | emusim differential | emusim unsuited (N m) | "
           "emusim suited (N m) |\n|---|---|---:|---|---:|---:|---:|\n";
     const auto dj = diff.textColumn("joint"), dl = diff.textColumn("larger_condition");
@@ -139,7 +139,8 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
       for (const char* j : {"ankle", "knee", "hip", "wrist"}) lowMax = std::max(lowMax, jointWork(*c, j));
     const double active = std::min({jointWork(*ru, "shoulder"), jointWork(*ru, "elbow"), jointWork(*rs, "shoulder"), jointWork(*rs, "elbow")});
     row("Rigid: ankle, knee, hip and wrist do no net work; shoulder and elbow do appreciable work (4.2.1)",
-        "max work of ankle/knee/hip/wrist < 5 % of the smaller shoulder/elbow work", fmt(lowMax, 4) + " J vs " + fmt(active, 3) + " J",
+        "max work of ankle/knee/hip/wrist < 5 % of the smaller shoulder/elbow work (ankle, knee, hip: true by "
+        "construction, they are locked; the wrist is the real test)", fmt(lowMax, 4) + " J vs " + fmt(active, 3) + " J",
         lowMax < 0.05 * active);
     const double rsh = jointWork(*rs, "shoulder") / std::max(jointWork(*ru, "shoulder"), 1e-12);
     const double rel = jointWork(*rs, "elbow") / std::max(jointWork(*ru, "elbow"), 1e-12);
@@ -151,7 +152,9 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
     for (std::size_t k = 0; k < ru->joints.size(); ++k)
       for (std::size_t f = 0; f < std::min(ru->joints[k].angle_deg.size(), rs->joints[k].angle_deg.size()); ++f)
         dq = std::max(dq, std::abs(ru->joints[k].angle_deg[f] - rs->joints[k].angle_deg[f]));
-    row("Rigid: suited and unsuited postures are identical (Figure 4.3)", "max angle difference < 0.01 deg", fmt(dq, 6) + " deg", dq < 0.01);
+    row("Rigid: suited and unsuited postures are identical (Figure 4.3)",
+        "max angle difference < 0.01 deg (expected by construction: the locks and axial holds leave the arms "
+        "no free degree of freedom; this checks the integration)", fmt(dq, 6) + " deg", dq < 0.01);
   }
   if (cu && cs) {
     const double dk = std::abs(joint(*cs, "knee").finalAngle_deg - joint(*cu, "knee").finalAngle_deg);
@@ -165,16 +168,20 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
     bool pattern = true;
     std::string ours;
     const ConditionOutcome* c2[2] = {cu, cs};
+    const auto& times = cu->result->time_s;
+    std::size_t at = 0;  // the Table 4.2 instant
+    for (std::size_t f = 0; f < times.size(); ++f)
+      if (std::abs(times[f] - 0.805 * times.back()) < std::abs(times[at] - 0.805 * times.back())) at = f;
     for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow"}) {
       double peak[2];
-      for (int k = 0; k < 2; ++k) peak[k] = std::max(std::abs(joint(*c2[k], j).maxTorque_Nm), std::abs(joint(*c2[k], j).minTorque_Nm));
+      for (int k = 0; k < 2; ++k) peak[k] = std::abs(joint(*c2[k], j).torque_Nm[at]);
       const bool suitedLarger = peak[1] > peak[0];
       const bool expected = std::string(j) != "elbow";
       pattern = pattern && suitedLarger == expected;
       ours += std::string(j) + (suitedLarger ? " S" : " U") + "; ";
     }
     row("Compliant: peak torques larger suited at ankle, knee, hip and shoulder, unsuited at the elbow (Table 4.2, 5.2)",
-        "which condition has the larger peak |torque| per joint (S/U)", ours, pattern);
+        "which condition has the larger |torque| per joint at the Table 4.2 instant (S/U)", ours, pattern);
     const double tu = jointWork(*cu, "total"), ts = jointWork(*cs, "total");
     row("Compliant: total work lower suited than unsuited (2.01 vs 2.55 J, Table 4.3)", "suited total < unsuited total",
         fmt(ts, 2) + " vs " + fmt(tu, 2) + " J", ts < tu);

@@ -160,11 +160,12 @@ TEST_CASE("Unsuited rigid: the signed joint work balances the kinetic and passiv
 }
 
 TEST_CASE("Work figures converge: halving the recording interval changes them by less than 1 %") {
+  for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
   for (bool suited : {false, true}) {
-    const PayloadTaskResult& a = run(LowerBody::Rigid, suited, 0.01).result;
-    const PayloadTaskResult& b = run(LowerBody::Rigid, suited, 0.005).result;
-    const auto sa = summarizeJoints(a, "rigid", suited ? "suited" : "unsuited");
-    const auto sb = summarizeJoints(b, "rigid", suited ? "suited" : "unsuited");
+    const PayloadTaskResult& a = run(lower, suited, 0.01).result;
+    const PayloadTaskResult& b = run(lower, suited, 0.005).result;
+    const auto sa = summarizeJoints(a, "x", suited ? "suited" : "unsuited");
+    const auto sb = summarizeJoints(b, "x", suited ? "suited" : "unsuited");
     for (std::size_t j = 0; j < sa.size(); ++j) {
       if (sa[j].work.work_J < 1e-3) continue;  // joints that do no work
       INFO(a.condition << " " << sa[j].joint << ": " << sa[j].work.work_J << " J vs " << sb[j].work.work_J << " J");
@@ -194,6 +195,9 @@ TEST_CASE("Bad task options are rejected clearly") {
   o = PayloadTaskOptions{};
   o.path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 0.5, 10.0);  // push 0.5 m away: beyond reach
   CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("unreachable path") && Contains("r_hand"));
+  o = PayloadTaskOptions{};
+  o.recordInterval_s = 0.007;  // 10 s / 7 ms is not whole: the last frame would miss the end
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("does not divide"));
   o = PayloadTaskOptions{};
   o.payloadMass_kg = -5;
   CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("payload mass"));

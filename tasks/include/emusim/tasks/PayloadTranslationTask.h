@@ -36,6 +36,8 @@ public:
   explicit PayloadTranslationTask(const PayloadTaskOptions& options);
 
   // Runs phases 2 and 3. `progress(fraction)` is called now and then (may be empty).
+  // run() and replayWithJointTorques() are const but not reentrant: they attach their recorder
+  // and torque table to the task's system for their duration (one call at a time per task).
   PayloadTaskResult run(const std::function<void(double)>& progress = {}) const;
 
   const Astronaut& astronaut() const { return *astronaut_; }
