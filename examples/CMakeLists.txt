@@ -3,7 +3,8 @@ emusim_add_tool(elbow_hysteresis_test SOURCES elbow_hysteresis_test.cpp DEPENDS 
 install(PROGRAMS plot_elbow_hysteresis.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim/scripts)
 
 if(TARGET emusim::tasks)
-  emusim_add_tool(spartan_payload SOURCES spartan_payload.cpp DEPENDS emusim::tasks)
+  find_package(Threads REQUIRED)
+  emusim_add_tool(spartan_payload SOURCES spartan_payload.cpp DEPENDS emusim::tasks Threads::Threads)
   target_compile_definitions(spartan_payload PRIVATE
     EMUSIM_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     EMUSIM_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emusim/scripts")

@@ -11,20 +11,24 @@
 #include "emusim/tasks/PayloadTranslationTask.h"
 #include "emusim/tasks/StudyReport.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
 
 const char* kUsage =
-    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--no-replay] [--no-figures]\n"
+    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--jobs N] [--replay] [--no-figures]\n"
     "\n"
     "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition\n"
     "and writes DIR/summary.csv, DIR/checks.csv, DIR/report.md, one folder per condition\n"
@@ -33,8 +37,10 @@ const char* kUsage =
     "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
     "                     compliant_suited (default: all four)\n"
     "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
+    "  --jobs N           conditions run on N threads (default: the number of cores)\n"
     "  --hold S           hold the payload still for S seconds before the pull (default 0, as the thesis)\n"
-    "  --no-replay        skip the forward-dynamics round trip of the inverse-dynamics torques\n"
+    "  --replay           also run the forward-dynamics round trip of the inverse-dynamics torques\n"
+    "                     (replay_max_angle_error_deg in checks.csv; -1 when not run)\n"
     "  --no-figures       do not call the plotting script\n";
 
 struct Usage {
@@ -60,7 +66,8 @@ int run(int argc, char** argv) {
   std::string dir;
   std::vector<std::string> conditions{"rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
   double interval = 0.01, hold = 0.0;
-  bool replay = true, figures = true;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool replay = false, figures = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -82,7 +89,13 @@ int run(int argc, char** argv) {
       char* end = nullptr;
       hold = std::strtod(v.c_str(), &end);
       if (v.empty() || *end || !(hold >= 0) || !std::isfinite(hold)) throw Usage{"--hold must be a number >= 0, got '" + v + "'"};
-    } else if (a == "--no-replay") replay = false;
+    } else if (a == "--jobs") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 64) throw Usage{"--jobs must be an integer in [1, 64], got '" + v + "'"};
+      jobs = static_cast<int>(n);
+    } else if (a == "--replay") replay = true;
     else if (a == "--no-figures") figures = false;
     else throw Usage{"unknown option '" + a + "'"};
   }
@@ -97,7 +110,6 @@ int run(int argc, char** argv) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   std::vector<emusim::PayloadTaskResult> results;
-  results.reserve(conditions.size());
   std::vector<emusim::ConditionOutcome> outcomes;
   std::vector<emusim::JointSummary> summary;
   double simulation_s = 0, id_s = 0, replay_s = 0;
@@ -105,44 +117,68 @@ int run(int argc, char** argv) {
   base.recordInterval_s = interval;
   base.hold_s = hold;
   std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
+  // Build the tasks one after the other (model files, urdfdom's global console handler), then
+  // run them on `jobs` threads: each task owns its Simbody system, the suit surfaces are shared
+  // read-only.
+  std::vector<std::unique_ptr<emusim::PayloadTranslationTask>> tasks;
   for (const std::string& c : conditions) {
     emusim::PayloadTaskOptions o = base;
     o.lowerBody = c.rfind("rigid", 0) == 0 ? emusim::LowerBody::Rigid : emusim::LowerBody::Compliant;
     o.suited = c.find("_suited") != std::string::npos;
-    const emusim::PayloadTranslationTask task(o);
-    int shown = -1;
-    results.push_back(task.run([&](double f) {
-      const int decile = static_cast<int>(10 * f);
-      if (decile == shown) return;
-      shown = decile;
-      std::printf("\r  %-20s %3d %%", c.c_str(), 10 * decile);
-      std::fflush(stdout);
-    }));
-    const emusim::PayloadTaskResult& r = results.back();
-    simulation_s += r.simulationWall_s;
-    id_s += r.inverseDynamicsWall_s;
-    emusim::ConditionOutcome out;
-    out.lowerBody = o.lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant";
-    out.suit = o.suited ? "suited" : "unsuited";
-    out.result = &r;
-    out.joints = emusim::summarizeJoints(r, out.lowerBody, out.suit);
-    out.payloadDisplacement_m = r.payloadDisplacement_m.back();
-    for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
-    for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
-    for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
-    if (replay) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto q = task.replayWithJointTorques(r);
-      replay_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      double worst = 0;
-      for (std::size_t f = 0; f < q.size(); ++f)
-        for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.q_rad[f][i]));
-      out.replayMaxAngleError_deg = worst * emusim::kDegPerRad;
+    tasks.push_back(std::make_unique<emusim::PayloadTranslationTask>(o));
+  }
+  results.resize(conditions.size());
+  outcomes.resize(conditions.size());
+  std::vector<double> replayWall(conditions.size(), 0.0);
+  std::vector<std::string> failures(conditions.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex printing;
+  const auto phase0 = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for (std::size_t k = next++; k < conditions.size(); k = next++) {
+      try {
+        const emusim::PayloadTranslationTask& task = *tasks[k];
+        results[k] = task.run();
+        const emusim::PayloadTaskResult& r = results[k];
+        emusim::ConditionOutcome& out = outcomes[k];
+        out.lowerBody = task.options().lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant";
+        out.suit = task.options().suited ? "suited" : "unsuited";
+        out.result = &r;
+        out.joints = emusim::summarizeJoints(r, out.lowerBody, out.suit);
+        out.payloadDisplacement_m = r.payloadDisplacement_m.back();
+        for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
+        for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
+        for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
+        if (replay) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const auto q = task.replayWithJointTorques(r);
+          replayWall[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          double worst = 0;
+          for (std::size_t f = 0; f < q.size(); ++f)
+            for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.q_rad[f][i]));
+          out.replayMaxAngleError_deg = worst * emusim::kDegPerRad;
+        }
+        const std::lock_guard<std::mutex> lock(printing);
+        std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s%s\n",
+                    conditions[k].c_str(), r.integratorSteps, r.simulationWall_s, r.inverseDynamicsWall_s,
+                    replay ? (", replay " + std::to_string(replayWall[k]).substr(0, 4) + " s").c_str() : "");
+        std::fflush(stdout);
+      } catch (const std::exception& e) {
+        failures[k] = e.what();
+      }
     }
-    summary.insert(summary.end(), out.joints.begin(), out.joints.end());
-    std::printf("\r  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", c.c_str(),
-                r.integratorSteps, r.simulationWall_s, r.inverseDynamicsWall_s);
-    outcomes.push_back(std::move(out));
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(conditions.size())); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (const std::string& f : failures)
+    if (!f.empty()) throw emusim::Error(f);
+  const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase0).count();
+  for (std::size_t k = 0; k < conditions.size(); ++k) {
+    simulation_s += results[k].simulationWall_s;
+    id_s += results[k].inverseDynamicsWall_s;
+    replay_s += replayWall[k];
+    summary.insert(summary.end(), outcomes[k].joints.begin(), outcomes[k].joints.end());
   }
   // Files only once every condition has run: a failure leaves no partial study behind.
   for (std::size_t k = 0; k < conditions.size(); ++k) {
@@ -187,8 +223,10 @@ int run(int argc, char** argv) {
   for (const emusim::ConditionOutcome& o : outcomes)
     std::printf("%s %s: payload %.4f m, hand error %.2e mm, replay %.2e deg; ", o.lowerBody.c_str(), o.suit.c_str(),
                 o.payloadDisplacement_m, o.maxHandError_mm, o.replayMaxAngleError_deg);
-  std::printf("\ntime: simulations %.2f s, inverse dynamics %.2f s, replays %.2f s, figures %.2f s, total %.2f s\n",
-              simulation_s, id_s, replay_s, figures_s, total_s);
+  std::printf("\ntime (summed over conditions): simulations %.2f s, inverse dynamics %.2f s, replays %.2f s\n",
+              simulation_s, id_s, replay_s);
+  std::printf("wall: the %zu conditions on %d thread(s) %.2f s, figures %.2f s, total %.2f s\n", conditions.size(),
+              std::min<int>(jobs, static_cast<int>(conditions.size())), phase_s, figures_s, total_s);
   std::cout << "wrote " << dir << "/summary.csv, checks.csv, report.md" << (figures ? ", figures/" : "") << "\n";
   return 0;
 }

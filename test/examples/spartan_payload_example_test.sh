@@ -8,7 +8,7 @@ rm -rf "$dir"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-"$example" --output "$dir/study" || fail "the study exited non-zero"
+"$example" --output "$dir/study" --replay || fail "the study exited non-zero"
 for f in summary.csv checks.csv report.md; do [[ -s "$dir/study/$f" ]] || fail "$f missing"; done
 [[ "$(head -1 "$dir/study/summary.csv")" == \
    "lower_body,suit,joint,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,final_angle_deg" ]] || fail "summary header"
