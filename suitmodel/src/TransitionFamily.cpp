@@ -106,6 +106,9 @@ std::vector<ReversalCurve> thesisCurves(const MajorLoop& loop, const FamilyOptio
     for (int c = 1; c <= steady; ++c) {
       slope[c] = slopeDec + grouping * c;
       value[c] += slope[c];
+      if (value[c] > loop.increasingTorque_Nm(a1) + 1e-12)
+        throw Error(loop.name() + ": thesis construction: curve " + std::to_string(c) + " crosses the increasing branch at " +
+                    detail::degreesText(a1) + " deg before its break-off (raise bunching or lower curveCount)");
       growing[c].angle_rad.push_back(a1);
       growing[c].torque_Nm.push_back(value[c]);
     }
