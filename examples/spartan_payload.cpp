@@ -113,7 +113,8 @@ int run(int argc, char** argv) {
   std::vector<emusim::ConditionOutcome> outcomes;
   std::vector<emusim::JointSummary> summary;
   double simulation_s = 0, id_s = 0, replay_s = 0;
-  emusim::PayloadTaskOptions base;
+  const std::string taskFile = emusim::modelFile("tasks/spartan_payload.csv");
+  emusim::PayloadTaskOptions base = emusim::PayloadTaskOptions::fromTaskFile(taskFile);
   base.recordInterval_s = interval;
   base.hold_s = hold;
   std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
@@ -187,7 +188,7 @@ int run(int argc, char** argv) {
     emusim::writeConditionFiles(results[k], folder);
   }
   std::ostringstream setup;
-  setup << "Task: " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
+  setup << "Task (" << taskFile << "): " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
         << base.payloadSize_m[0] << " x " << base.payloadSize_m[1] << " x " << base.payloadSize_m[2]
         << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
         << interval << " s; the pull starts " << (hold > 0 ? "after holding the payload still for " + std::to_string(hold) + " s" : std::string("from the thesis's initial posture at rest"))

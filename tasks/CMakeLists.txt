@@ -4,6 +4,7 @@ emusim_add_library(tasks
     src/Astronaut.cpp
     src/JointWork.cpp
     src/PayloadPath.cpp
+    src/PayloadTaskOptions.cpp
     src/PayloadTranslationTask.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp

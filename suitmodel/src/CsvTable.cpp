@@ -18,13 +18,37 @@ std::string trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> fields;
+// Fields separated by commas; a field in double quotes may contain commas, and "" inside it is
+// a literal quote (RFC 4180). Returns false for an unterminated quote.
+bool splitFields(const std::string& line, std::vector<std::string>& fields) {
+  fields.clear();
   std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
+  bool quoted = false, wasQuoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        field += ch;
+      }
+    } else if (ch == '"' && trim(field).empty()) {
+      quoted = wasQuoted = true;
+      field.clear();
+    } else if (ch == ',') {
+      fields.push_back(wasQuoted ? field : trim(field));
+      field.clear();
+      wasQuoted = false;
+    } else {
+      field += ch;
+    }
+  }
+  if (quoted) return false;
+  fields.push_back(wasQuoted ? field : trim(field));
+  return true;
 }
 
 }  // namespace
@@ -52,7 +76,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName)
       if (table.header_.empty()) table.comments_.push_back(trim(line.substr(1)));
       continue;
     }
-    std::vector<std::string> fields = splitFields(line);
+    std::vector<std::string> fields;
+    if (!splitFields(line, fields))
+      throw Error(sourceName + ":" + std::to_string(lineNo) + ": unterminated quoted field");
     if (table.header_.empty()) {
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (fields[i].empty())

@@ -31,6 +31,13 @@ TEST_CASE("CsvTable rejects malformed input naming the source, line and column")
   CHECK(CsvTable::parse("name,x\nelbow,1\n", "f.csv").textColumn("name") == std::vector<std::string>{"elbow"});
 }
 
+TEST_CASE("CsvTable reads quoted text fields with commas and quotes") {
+  const CsvTable t = CsvTable::parse("name,value,source\nmass,1200,\"Smith, Jones & \"\"X\"\" 1997\"\n", "f.csv");
+  CHECK(t.textColumn("source") == std::vector<std::string>{"Smith, Jones & \"X\" 1997"});
+  CHECK(t.column("value") == std::vector<double>{1200});
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\"open\n", "f.csv"), Contains("f.csv:2") && Contains("unterminated"));
+}
+
 TEST_CASE("CsvTable reports a missing column and an unreadable file") {
   const CsvTable t = CsvTable::parse("a,b\n1,2\n", "f.csv");
   CHECK_THROWS_WITH(t.column("angle_deg"), Contains("missing column 'angle_deg'") && Contains("a,b"));

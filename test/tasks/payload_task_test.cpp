@@ -188,6 +188,23 @@ TEST_CASE("The split rule is symmetric for the symmetric task") {
   }
 }
 
+TEST_CASE("The Spartan task file gives the thesis's task, the same as the option defaults") {
+  const PayloadTaskOptions file = PayloadTaskOptions::fromTaskFile(std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/tasks/spartan_payload.csv");
+  const PayloadTaskOptions defaults;
+  CHECK(file.payloadMass_kg == 1200.0);
+  CHECK(file.payloadMass_kg == defaults.payloadMass_kg);
+  CHECK((file.payloadSize_m - defaults.payloadSize_m).norm() == 0.0);
+  for (double t : {0.0, 2.5, 8.05, 10.0}) CHECK((file.path.displacement_G(t) - defaults.path.displacement_G(t)).norm() < 1e-15);
+  const std::string bad = "/tmp/emusim_task_" + std::to_string(::getpid()) + ".csv";
+  std::ofstream(bad) << "parameter,value,unit,source\npayload_mass,1200,g,x\n";
+  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains(bad + ":2") && Contains("unit must be 'kg'"));
+  std::ofstream(bad) << "parameter,value,unit,source\npayload_mass,1200,kg,x\n";
+  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains("missing parameter"));
+  std::ofstream(bad) << "parameter,value,unit,source\npayload_colour,1,1,x\n";
+  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains("'payload_colour' is unknown"));
+  std::remove(bad.c_str());
+}
+
 TEST_CASE("Bad task options are rejected clearly") {
   PayloadTaskOptions o;
   o.recordInterval_s = 0.02;

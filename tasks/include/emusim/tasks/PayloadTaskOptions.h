@@ -34,6 +34,13 @@ struct PayloadTaskOptions {
   double hold_s = 0.0;
   std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
   std::string suitFile;                           // empty: models/emu/suit.csv
+
+  // Options from a task definition file (models/tasks/spartan_payload.csv): CSV
+  // `parameter,value,unit,source` with payload_mass (kg), payload_size_x/y/z (m),
+  // path_distance (m), path_duration (s), path_direction_x/y/z; the other options keep their
+  // defaults. Errors name the file and line (unknown or repeated parameter, wrong unit) or the
+  // parameter that is missing.
+  static PayloadTaskOptions fromTaskFile(const std::string& path);
 };
 
 }  // namespace emusim
