@@ -5,6 +5,7 @@
 //   <lower>_<suit>/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv,
 //   figures/*.png (via examples/plot_spartan_payload.py, Figures 4.3-4.10).
 #include "emusim/Error.h"
+#include "emusim/ToolMain.h"
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/suitmodel/Units.h"
@@ -43,9 +44,7 @@ const char* kUsage =
     "                     (replay_max_angle_error_deg in checks.csv; -1 when not run)\n"
     "  --no-figures       do not call the plotting script\n";
 
-struct Usage {
-  std::string message;
-};
+using Usage = emusim::UsageError;
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -234,14 +233,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const Usage& u) {
-    std::cerr << "error: " << u.message << " (see --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "\nerror: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }

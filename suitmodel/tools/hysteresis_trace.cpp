@@ -1,6 +1,7 @@
 // hysteresis_trace: runs a suit joint's Preisach model along a recorded angle sequence, or
 // writes its Everett surface on a grid. See --help.
 #include "emusim/Error.h"
+#include "emusim/ToolMain.h"
 #include "emusim/suitmodel/CsvTable.h"
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/ModelFiles.h"
@@ -36,9 +37,7 @@ const char* kUsage =
     "  --node-spacing DEG          Everett node spacing (default 2)\n"
     "  --help                      this text\n";
 
-struct Usage {
-  std::string message;
-};
+using Usage = emusim::UsageError;
 
 double parseNumber(const std::string& option, const std::string& text) {
   char* end = nullptr;
@@ -123,14 +122,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const Usage& u) {
-    std::cerr << "error: " << u.message << " (see --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }

@@ -1,0 +1,27 @@
+#pragma once
+// The shared main() of emusim's command-line tools: a usage error exits 2, any other error 1,
+// each reported as one `error: ...` line on stderr.
+#include <exception>
+#include <iostream>
+#include <string>
+
+namespace emusim {
+
+struct UsageError {
+  std::string message;
+};
+
+template <class Run>
+int runToolMain(Run&& run, int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& u) {
+    std::cerr << "error: " << u.message << " (see --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace emusim
