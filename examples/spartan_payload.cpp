@@ -12,6 +12,7 @@
 #include "emusim/tasks/PayloadTranslationTask.h"
 #include "emusim/tasks/StudyReport.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -131,11 +132,21 @@ int run(int argc, char** argv) {
   outcomes.resize(conditions.size());
   std::vector<double> replayWall(conditions.size(), 0.0);
   std::vector<std::string> failures(conditions.size());
+  // Longest first (compliant before rigid, suited before unsuited: measured run times), so the
+  // threads finish together; results keep the requested order.
+  std::vector<std::size_t> order(conditions.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const auto expectedCost = [&](std::size_t k) {
+    return 2 * (tasks[k]->options().lowerBody == emusim::LowerBody::Compliant) + tasks[k]->options().suited;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return expectedCost(a) > expectedCost(b); });
   std::atomic<std::size_t> next{0};
   std::mutex printing;
   const auto phase0 = std::chrono::steady_clock::now();
   auto worker = [&]() {
-    for (std::size_t k = next++; k < conditions.size(); k = next++) {
+    for (std::size_t n = next++; n < order.size(); n = next++) {
+      const std::size_t k = order[n];
       try {
         const emusim::PayloadTranslationTask& task = *tasks[k];
         results[k] = task.run();
@@ -220,9 +231,12 @@ int run(int argc, char** argv) {
                 j.joint.c_str(), j.work.work_J, j.work.positiveWork_J, j.work.negativeWork_J, j.maxTorque_Nm, j.minTorque_Nm,
                 j.finalAngle_deg);
   std::printf("\nchecks: ");
-  for (const emusim::ConditionOutcome& o : outcomes)
-    std::printf("%s %s: payload %.4f m, hand error %.2e mm, replay %.2e deg; ", o.lowerBody.c_str(), o.suit.c_str(),
-                o.payloadDisplacement_m, o.maxHandError_mm, o.replayMaxAngleError_deg);
+  for (const emusim::ConditionOutcome& o : outcomes) {
+    std::printf("%s %s: payload %.4f m, hand error %.2e mm", o.lowerBody.c_str(), o.suit.c_str(), o.payloadDisplacement_m,
+                o.maxHandError_mm);
+    if (replay) std::printf(", replay %.2e deg", o.replayMaxAngleError_deg);
+    std::printf("; ");
+  }
   std::printf("\ntime (summed over conditions): simulations %.2f s, inverse dynamics %.2f s, replays %.2f s\n",
               simulation_s, id_s, replay_s);
   std::printf("wall: the %zu conditions on %d thread(s) %.2f s, figures %.2f s, total %.2f s\n", conditions.size(),

@@ -1,6 +1,8 @@
 // Google Benchmark: a 10 s forward simulation of the astronaut (passive joints, zero gravity,
 // thesis initial posture, arms set swinging), suited against unsuited, same integrator
 // (Runge-Kutta-Merson) and accuracy. Run: build/bin/astronaut_simulation_benchmark
+// The argument is the accuracy in units of 1e-6 (1000 = 1e-3 ... 1 = 1e-6): a step count that
+// does not change with it shows the steps are limited by stability (stiffness), not accuracy.
 #include "emusim/humanmodel/Posture.h"
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/tasks/Astronaut.h"
@@ -30,7 +32,7 @@ void simulate(benchmark::State& state, bool suited, bool massOnly = false) {
   for (const char* c : {"r_elbow_flexion", "l_elbow_flexion", "r_shoulder_flexion", "l_shoulder_flexion"})
     start.updU()[m.getCoordinate(c).u] = 0.5;  // rad/s
   const double accuracy = static_cast<double>(state.range(0)) * 1e-6;
-  int steps = 0, reversals = 0;
+  int steps = 0, realizations = 0, reversals = 0;
   for (auto _ : state) {
     SimTK::RungeKuttaMersonIntegrator integ(m.getSystem());
     integ.setAccuracy(accuracy);
@@ -38,21 +40,23 @@ void simulate(benchmark::State& state, bool suited, bool massOnly = false) {
     ts.initialize(start);
     ts.stepTo(10.0);
     steps = integ.getNumStepsTaken();
+    realizations = integ.getNumRealizations();  // one per evaluation of the equations of motion
     reversals = 0;
     if (!massOnly)
       for (const SuitJointForce* f : astronaut->suitJoints()) reversals += static_cast<int>(f->getHistory(ts.getState()).size()) - 1;
     benchmark::DoNotOptimize(ts.getState().getQ()[0]);
   }
   state.counters["steps"] = steps;
+  state.counters["realizations"] = realizations;
   state.counters["suit_turning_points_at_end"] = reversals;
 }
 
 void BM_Astronaut10s_Unsuited(benchmark::State& s) { simulate(s, false); }
 void BM_Astronaut10s_Suited(benchmark::State& s) { simulate(s, true); }
 void BM_Astronaut10s_SuitMassOnly(benchmark::State& s) { simulate(s, true, true); }
-BENCHMARK(BM_Astronaut10s_Unsuited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Astronaut10s_Suited)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Astronaut10s_SuitMassOnly)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Astronaut10s_Unsuited)->Arg(1000)->Arg(100)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Astronaut10s_Suited)->Arg(1000)->Arg(100)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Astronaut10s_SuitMassOnly)->Arg(1000)->Arg(100)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
