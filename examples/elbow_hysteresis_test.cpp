@@ -8,6 +8,7 @@
 //   interface_t60.csv      the turning points of the history at t = 60 s (interface I(t))
 // Plot them with examples/plot_elbow_hysteresis.py (Figures 4.1 and 4.2).
 #include "emusim/Error.h"
+#include "emusim/ToolMain.h"
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/suitmodel/PreisachModel.h"
@@ -68,110 +69,116 @@ std::vector<Leg> thesisMotion() {
   return {{35, 74, 20}, {74, 45, 15}, {45, 90, 25.0 / s64}, {90, 35, 30}};
 }
 
+int run(int argc, char** argv) {
+  std::string dir = "elbow_hysteresis_test_output", tracePath;
+  emusim::SurfaceOptions surface;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw emusim::UsageError{a + " needs a value"};
+      return argv[++i];
+    };
+    if (a == "--output-dir") dir = value();
+    else if (a == "--output") tracePath = value();
+    else if (a == "--smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: elbow_hysteresis_test [--output-dir DIR] [--output TRACE.csv] [--smooth]\n"
+                   "Thesis section 4.1: the suited elbow driven through 35 -> 74 -> 45 -> 90 -> 35 deg in\n"
+                   "Simbody. Writes DIR/everett_surface.csv, DIR/interface_t60.csv and the trace\n"
+                   "(time_s,angle_deg,torque_Nm; default DIR/elbow_trace.csv, or TRACE.csv with --output).\n"
+                   "  --smooth   C1 Everett cells instead of the thesis's bilinear ones\n";
+      return 0;
+    } else throw emusim::UsageError{"unknown option '" + a + "'"};
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir))
+    throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
+
+  const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
+  const auto model = std::make_shared<const emusim::PreisachModel>(
+      emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface));
+  const std::vector<Leg> legs = thesisMotion();
+  const double sample_s = 0.1;
+
+  // Minimal arm: forearm+hand (de Leva, data-sources.md 2.2 [D]: 1.672 kg, CM 0.1825 m from
+  // the elbow, 0.0225 kg m^2) on a pin about z; the upper arm is ground. The inertia does not
+  // affect the suit torque (the angle is prescribed); it makes the system a real arm.
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const SimTK::Vec3 com(0.1825, 0, 0);
+  SimTK::Body::Rigid forearm(SimTK::MassProperties(1.672, com, SimTK::UnitInertia(0.0011, 0.01346, 0.01346).shiftFromCentroid(-com)));
+  SimTK::MobilizedBody::Pin elbow(matter.Ground(), SimTK::Transform(), forearm, SimTK::Transform());
+  SimTK::Motion::Custom(elbow, new LegMotion(legs));
+  emusim::SuitJoint joint;
+  joint.name = "elbow";
+  joint.model = model;
+  joint.initialBranch = emusim::InitialBranch::Ascending;
+  const emusim::SuitJointForce& suit = emusim::SuitJointForce::addTo(system, forces, elbow, 0, joint);
+  system.realizeTopology();
+  SimTK::State state = system.getDefaultState();
+  system.realize(state, SimTK::Stage::Position);
+  suit.initializeHistory(state);
+  SimTK::RungeKuttaMersonIntegrator integrator(system);
+  integrator.setAccuracy(1e-9);
+  integrator.setMaximumStepSize(sample_s);
+  SimTK::TimeStepper stepper(system, integrator);
+  stepper.initialize(state);
+
+  std::string trace = "time_s,angle_deg,torque_Nm\n";
+  std::string interface60;
+  auto record = [&](const SimTK::State& s) {
+    system.realize(s, SimTK::Stage::Velocity);
+    const double angle_deg = suit.getAngle_rad(s) * emusim::kDegPerRad;
+    trace += emusim::formatFullPrecision(s.getTime()) + "," + emusim::formatFullPrecision(angle_deg) + "," +
+             emusim::formatFullPrecision(suit.getSuitTorque_Nm(s)) + "\n";
+    if (interface60.empty() && s.getTime() >= 60.0) {
+      const emusim::PreisachHistory h = suit.getCurrentHistory(s);
+      interface60 = "index,turning_point_deg,torque_Nm,current_angle_deg,time_s\n";
+      for (std::size_t p = 0; p < h.size(); ++p)
+        interface60 += std::to_string(p) + "," + emusim::formatFullPrecision(h.turningPoints_rad()[p] * emusim::kDegPerRad) +
+                       "," + emusim::formatFullPrecision(h.turningTorques_Nm()[p]) + "," +
+                       emusim::formatFullPrecision(angle_deg) + "," + emusim::formatFullPrecision(s.getTime()) + "\n";
+    }
+  };
+  record(stepper.getState());
+  double t0 = 0.0;
+  std::cout << "elbow hysteresis test in Simbody (" << loopFile << ")\n";
+  for (const Leg& leg : legs) {
+    // Uniform samples within each leg, so every turning point (leg end) is a sample.
+    const int steps = static_cast<int>(std::ceil(leg.duration_s / sample_s));
+    for (int k = 1; k <= steps; ++k) {
+      stepper.stepTo(k == steps ? t0 + leg.duration_s : t0 + leg.duration_s * k / steps);
+      record(stepper.getState());
+    }
+    t0 += leg.duration_s;
+    const SimTK::State& s = stepper.getState();
+    std::printf("  t = %6.2f s  %5.1f -> %5.1f deg  suit torque %8.4f N m  turning points %zu  absorbed %.4f J\n",
+                s.getTime(), leg.from_deg, leg.to_deg, suit.getSuitTorque_Nm(s), suit.getCurrentHistory(s).size(),
+                suit.getAbsorbedWork_J(s));
+  }
+  const SimTK::State& last = stepper.getState();
+  std::printf("  work done on the suit: hysteresis %.4f J + damping %.4f J (c = %.1f N m s/rad)\n",
+              suit.getHysteresisWork_J(last), suit.getDampingWork_J(last), joint.damping_NmsPerRad);
+
+  const emusim::EverettSurface& s = model->surface();
+  std::string everett = "alpha_deg,beta_deg,everett_Nm\n";
+  const int lo = static_cast<int>(std::round(s.minAngle_rad() * emusim::kDegPerRad));
+  const int hi = static_cast<int>(std::round(s.maxAngle_rad() * emusim::kDegPerRad));
+  for (int a = lo; a <= hi; ++a)
+    for (int b = lo; b <= a; ++b)
+      everett += std::to_string(a) + "," + std::to_string(b) + "," +
+                 emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
+
+  if (tracePath.empty()) tracePath = dir + "/elbow_trace.csv";
+  emusim::writeFileAtomically(tracePath, trace);
+  emusim::writeFileAtomically(dir + "/everett_surface.csv", everett);
+  emusim::writeFileAtomically(dir + "/interface_t60.csv", interface60);
+  std::cout << "wrote " << tracePath << ", " << dir << "/everett_surface.csv, " << dir << "/interface_t60.csv\n";
+  return 0;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    std::string dir = "elbow_hysteresis_test_output", tracePath;
-    emusim::SurfaceOptions surface;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--output-dir" && i + 1 < argc) dir = argv[++i];
-      else if (a == "--output" && i + 1 < argc) tracePath = argv[++i];
-      else if (a == "--smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
-      else if (a == "--help") {
-        std::cout << "usage: elbow_hysteresis_test [--output-dir DIR] [--output TRACE.csv] [--smooth]\n";
-        return 0;
-      } else throw emusim::Error("unknown option '" + a + "' (see --help)");
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (!std::filesystem::is_directory(dir))
-      throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
-
-    const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
-    const auto model = std::make_shared<const emusim::PreisachModel>(
-        emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface));
-    const std::vector<Leg> legs = thesisMotion();
-    const double sample_s = 0.1;
-
-    // Minimal arm: forearm+hand (de Leva, data-sources.md 2.2 [D]: 1.672 kg, CM 0.1825 m from
-    // the elbow, 0.0225 kg m^2) on a pin about z; the upper arm is ground. The inertia does not
-    // affect the suit torque (the angle is prescribed); it makes the system a real arm.
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    const SimTK::Vec3 com(0.1825, 0, 0);
-    SimTK::Body::Rigid forearm(SimTK::MassProperties(1.672, com, SimTK::UnitInertia(0.0011, 0.01346, 0.01346).shiftFromCentroid(-com)));
-    SimTK::MobilizedBody::Pin elbow(matter.Ground(), SimTK::Transform(), forearm, SimTK::Transform());
-    SimTK::Motion::Custom(elbow, new LegMotion(legs));
-    emusim::SuitJoint joint;
-    joint.name = "elbow";
-    joint.model = model;
-    joint.initialBranch = emusim::InitialBranch::Ascending;
-    const emusim::SuitJointForce& suit = emusim::SuitJointForce::addTo(system, forces, elbow, 0, joint);
-    system.realizeTopology();
-    SimTK::State state = system.getDefaultState();
-    system.realize(state, SimTK::Stage::Position);
-    suit.initializeHistory(state);
-    SimTK::RungeKuttaMersonIntegrator integrator(system);
-    integrator.setAccuracy(1e-9);
-    integrator.setMaximumStepSize(sample_s);
-    SimTK::TimeStepper stepper(system, integrator);
-    stepper.initialize(state);
-
-    std::string trace = "time_s,angle_deg,torque_Nm\n";
-    std::string interface60;
-    auto record = [&](const SimTK::State& s) {
-      system.realize(s, SimTK::Stage::Velocity);
-      const double angle_deg = suit.getAngle_rad(s) * emusim::kDegPerRad;
-      trace += emusim::formatFullPrecision(s.getTime()) + "," + emusim::formatFullPrecision(angle_deg) + "," +
-               emusim::formatFullPrecision(suit.getSuitTorque_Nm(s)) + "\n";
-      if (interface60.empty() && s.getTime() >= 60.0) {
-        const emusim::PreisachHistory h = suit.getCurrentHistory(s);
-        interface60 = "index,turning_point_deg,torque_Nm,current_angle_deg,time_s\n";
-        for (std::size_t p = 0; p < h.size(); ++p)
-          interface60 += std::to_string(p) + "," + emusim::formatFullPrecision(h.turningPoints_rad()[p] * emusim::kDegPerRad) +
-                         "," + emusim::formatFullPrecision(h.turningTorques_Nm()[p]) + "," +
-                         emusim::formatFullPrecision(angle_deg) + "," + emusim::formatFullPrecision(s.getTime()) + "\n";
-      }
-    };
-    record(stepper.getState());
-    double t0 = 0.0;
-    std::cout << "elbow hysteresis test in Simbody (" << loopFile << ")\n";
-    for (const Leg& leg : legs) {
-      // Uniform samples within each leg, so every turning point (leg end) is a sample.
-      const int steps = static_cast<int>(std::ceil(leg.duration_s / sample_s));
-      for (int k = 1; k <= steps; ++k) {
-        stepper.stepTo(k == steps ? t0 + leg.duration_s : t0 + leg.duration_s * k / steps);
-        record(stepper.getState());
-      }
-      t0 += leg.duration_s;
-      const SimTK::State& s = stepper.getState();
-      std::printf("  t = %6.2f s  %5.1f -> %5.1f deg  suit torque %8.4f N m  turning points %zu  absorbed %.4f J\n",
-                  s.getTime(), leg.from_deg, leg.to_deg, suit.getSuitTorque_Nm(s), suit.getCurrentHistory(s).size(),
-                  suit.getAbsorbedWork_J(s));
-    }
-    const SimTK::State& last = stepper.getState();
-    std::printf("  work done on the suit: hysteresis %.4f J + damping %.4f J (c = %.1f N m s/rad)\n",
-                suit.getHysteresisWork_J(last), suit.getDampingWork_J(last), joint.damping_NmsPerRad);
-
-    const emusim::EverettSurface& s = model->surface();
-    std::string everett = "alpha_deg,beta_deg,everett_Nm\n";
-    const int lo = static_cast<int>(std::round(s.minAngle_rad() * emusim::kDegPerRad));
-    const int hi = static_cast<int>(std::round(s.maxAngle_rad() * emusim::kDegPerRad));
-    for (int a = lo; a <= hi; ++a)
-      for (int b = lo; b <= a; ++b)
-        everett += std::to_string(a) + "," + std::to_string(b) + "," +
-                   emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
-
-    emusim::writeFileAtomically(tracePath.empty() ? dir + "/elbow_trace.csv" : tracePath, trace);
-    emusim::writeFileAtomically(dir + "/everett_surface.csv", everett);
-    emusim::writeFileAtomically(dir + "/interface_t60.csv", interface60);
-    std::cout << "wrote " << dir << "/elbow_trace.csv, everett_surface.csv, interface_t60.csv\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }

@@ -12,12 +12,18 @@
 #include "emusim/tasks/PayloadTranslationTask.h"
 #include "emusim/tasks/StudyReport.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -47,11 +53,17 @@ const char* kUsage =
 
 using Usage = emusim::UsageError;
 
+// Comma-separated items; an empty item (",," or a trailing comma) is kept, so it is reported.
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
-  std::stringstream in(s);
   std::string item;
-  while (std::getline(in, item, ',')) out.push_back(item);
+  for (char c : s) {
+    if (c == ',') {
+      out.push_back(item);
+      item.clear();
+    } else item += c;
+  }
+  if (!s.empty()) out.push_back(item);
   return out;
 }
 
@@ -60,6 +72,28 @@ std::string scriptPath() {
                                std::string(EMUSIM_INSTALL_SCRIPTS_DIR) + "/plot_spartan_payload.py"})
     if (std::filesystem::exists(p)) return p;
   return "";
+}
+
+// Runs the figures script on DIR without a shell (any path is safe), its output in
+// DIR/figures.log. The data files are already written when it runs.
+void runPlotScript(const std::string& script, const std::string& dir) {
+  const std::string log = dir + "/figures.log";
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, STDOUT_FILENO, STDERR_FILENO);
+  const std::string python = "/usr/bin/python3";
+  std::vector<char*> args{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                          const_cast<char*>(dir.c_str()), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, python.c_str(), &io, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&io);
+  if (spawned != 0)
+    throw emusim::Error("the data files are written, but " + python + " could not be started for the figures (" +
+                        std::strerror(spawned) + "); use --no-figures to skip them");
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw emusim::Error("the data files are written, but the plotting script failed; see " + log);
 }
 
 int run(int argc, char** argv) {
@@ -101,12 +135,13 @@ int run(int argc, char** argv) {
   }
   if (dir.empty()) throw Usage{"--output DIR is required"};
   if (conditions.empty()) throw Usage{"--conditions is empty"};
-  for (const std::string& c : conditions)
+  for (std::size_t k = 0; k < conditions.size(); ++k) {
+    const std::string& c = conditions[k];
     if (c != "rigid_unsuited" && c != "rigid_suited" && c != "compliant_unsuited" && c != "compliant_suited")
       throw Usage{"unknown condition '" + c + "' (known: rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited)"};
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) throw emusim::Error(dir + ": cannot create the output directory");
+    if (std::find(conditions.begin(), conditions.begin() + static_cast<long>(k), c) != conditions.begin() + static_cast<long>(k))
+      throw Usage{"condition '" + c + "' is given twice"};
+  }
 
   const auto wall0 = std::chrono::steady_clock::now();
   std::vector<emusim::PayloadTaskResult> results;
@@ -192,6 +227,9 @@ int run(int argc, char** argv) {
     summary.insert(summary.end(), outcomes[k].joints.begin(), outcomes[k].joints.end());
   }
   // Files only once every condition has run: a failure leaves no partial study behind.
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) throw emusim::Error(dir + ": cannot create the output directory");
   for (std::size_t k = 0; k < conditions.size(); ++k) {
     const std::string folder = dir + "/" + conditions[k];
     std::filesystem::create_directories(folder, ec);
@@ -217,9 +255,7 @@ int run(int argc, char** argv) {
     const std::string script = scriptPath();
     if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' > '" + dir + "/figures.log' 2>&1";
-    if (std::system(cmd.c_str()) != 0)
-      throw emusim::Error("the plotting script failed; see " + dir + "/figures.log");
+    runPlotScript(script, dir);
     figures_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

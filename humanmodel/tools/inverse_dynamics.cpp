@@ -34,6 +34,8 @@ struct UsageError : std::runtime_error {
 };
 
 SimTK::Vec3 parseGravity(const std::string& text) {
+  if (!text.empty() && text.back() == ',')  // getline would drop the empty last item
+    throw UsageError("--gravity expects three comma-separated numbers, got '" + text + "'");
   std::stringstream ss(text);
   SimTK::Vec3 g;
   std::string part;

@@ -124,8 +124,10 @@ double CsvTable::value(std::size_t row, std::size_t col) const {
   char* end = nullptr;
   errno = 0;
   const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
-  if (f.empty() || end != f.c_str() + f.size() || errno == ERANGE) throw Error(where + "'" + f + "' is not a number");
-  if (!std::isfinite(v)) throw Error(where + "value '" + f + "' is not finite");
+  if (f.empty() || end != f.c_str() + f.size()) throw Error(where + "'" + f + "' is not a number");
+  // ERANGE with a finite result is an underflow (e.g. 1e-320): the nearest double, kept.
+  if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
+    throw Error(where + "value '" + f + "' is not finite");
   return v;
 }
 

@@ -46,7 +46,7 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
   s.negativeSaturation_Nm_ = family.negativeSaturation_Nm();
   s.smooth_ = options.interpolation == SurfaceInterpolation::SmoothMonotone;
   const double spacing = options.nodeSpacing_deg * kRadPerDeg;
-  s.node_rad_ = detail::uniformGridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing);
+  s.node_rad_ = detail::uniformGridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing, "surface options: nodeSpacing_deg");
   if (s.node_rad_.size() < 2) throw Error(s.name_ + ": node spacing larger than the angle range");
   s.inverseSpacing_ = 1.0 / spacing;
   s.cellsPerSide_ = s.node_rad_.size() - 1;

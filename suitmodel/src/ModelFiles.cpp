@@ -11,7 +11,7 @@ namespace {
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 const std::vector<std::string>& knownJoints() {
-  static const std::vector<std::string> joints{"elbow", "shoulder", "knee"};
+  static const std::vector<std::string> joints{"elbow", "shoulder", "knee", "ankle"};
   return joints;
 }
 }  // namespace

@@ -19,7 +19,7 @@ namespace {
 ReversalCurve majorDecreasingBranch(const MajorLoop& loop, double spacing_rad) {
   ReversalCurve c;
   c.reversal_rad = loop.maxAngle_rad();
-  c.angle_rad = detail::uniformGridNodes(loop.minAngle_rad(), loop.maxAngle_rad(), spacing_rad);
+  c.angle_rad = detail::uniformGridNodes(loop.minAngle_rad(), loop.maxAngle_rad(), spacing_rad, "reversal-curve point spacing");
   for (double a : c.angle_rad) c.torque_Nm.push_back(loop.decreasingTorque_Nm(a));
   return c;
 }
@@ -32,7 +32,7 @@ std::vector<ReversalCurve> powerLawCurves(const MajorLoop& loop, const FamilyOpt
     throw Error("family options: curveSpacing_deg must be > 0");
   const double lo = loop.minAngle_rad();
   const std::vector<double> nodes =
-      detail::uniformGridNodes(lo, loop.maxAngle_rad(), o.curveSpacing_deg * kRadPerDeg);
+      detail::uniformGridNodes(lo, loop.maxAngle_rad(), o.curveSpacing_deg * kRadPerDeg, "family options: curveSpacing_deg");
   std::vector<ReversalCurve> curves;
   for (std::size_t k = 1; k < nodes.size(); ++k) {
     const double reversal = nodes[k];

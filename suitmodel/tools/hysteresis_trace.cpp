@@ -17,7 +17,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: hysteresis_trace --joint elbow|shoulder|knee|PATH --input FILE --output FILE\n"
+    "usage: hysteresis_trace --joint elbow|shoulder|knee|ankle|PATH --input FILE --output FILE\n"
     "                        [--initial ascending|descending] [model options]\n"
     "       hysteresis_trace --joint J --everett STEP_DEG --output FILE [model options]\n"
     "\n"
@@ -34,7 +34,9 @@ const char* kUsage =
     "                              (reversal_angle_deg,angle_deg,torque_Nm) instead of --joint\n"
     "  --family powerlaw|thesis    reversal curves generated from the major loop (default powerlaw)\n"
     "  --interpolation bilinear|smooth   Everett cells (default bilinear, as the thesis)\n"
-    "  --node-spacing DEG          Everett node spacing (default 2)\n"
+    "  --node-spacing DEG          Everett node spacing, and for a generated family the spacing of\n"
+    "                              its reversal curves (default 2, the thesis grid; at least\n"
+    "                              range/2000)\n"
     "  --help                      this text\n";
 
 using Usage = emusim::UsageError;
@@ -79,7 +81,11 @@ int run(int argc, char** argv) {
     if (opt["--interpolation"] == "smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
     else if (opt["--interpolation"] != "bilinear") throw Usage{"--interpolation must be bilinear or smooth"};
   }
-  if (opt.count("--node-spacing")) surface.nodeSpacing_deg = parseNumber("--node-spacing", opt["--node-spacing"]);
+  if (opt.count("--node-spacing")) {
+    // Both grids: nodes finer than the curves would only interpolate linearly between curves.
+    surface.nodeSpacing_deg = parseNumber("--node-spacing", opt["--node-spacing"]);
+    family.curveSpacing_deg = surface.nodeSpacing_deg;
+  }
   emusim::InitialBranch initial = emusim::InitialBranch::Ascending;
   if (opt.count("--initial")) {
     if (opt["--initial"] == "descending") initial = emusim::InitialBranch::Descending;
@@ -98,7 +104,9 @@ int run(int argc, char** argv) {
     const emusim::EverettSurface& s = model.surface();
     const double lo = s.minAngle_rad() * emusim::kDegPerRad, hi = s.maxAngle_rad() * emusim::kDegPerRad;
     const long n = static_cast<long>(std::floor((hi - lo) / step_deg + 1e-9));
-    if (n > 20000) throw Usage{"--everett STEP_DEG is too small for the angle range"};
+    if (n > 2000)  // the triangle has (n + 1)(n + 2) / 2 rows: at most about 2 million
+      throw Usage{"--everett " + opt["--everett"] + " deg gives " + std::to_string(n + 1) + " angles over the " +
+                  std::to_string(hi - lo) + " deg range; at most 2001 are allowed"};
     out = "alpha_deg,beta_deg,everett_Nm\n";
     for (long i = 0; i <= n; ++i)
       for (long j = 0; j <= i; ++j) {

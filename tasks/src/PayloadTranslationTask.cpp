@@ -14,6 +14,9 @@
 namespace emusim {
 namespace {
 
+constexpr long long kMaxFrames = 100000;  // recorded frames per condition (10 s at 0.1 ms)
+constexpr double kMaxHold_s = 60.0;       // longest hold before the pull
+
 // Payload on a Free mobilizer: translation from the path, orientation held (quaternion q[0..3]).
 class PathMotion : public SimTK::Motion::Custom::Implementation {
 public:
@@ -49,6 +52,13 @@ std::string mm(double m) {
   std::ostringstream s;
   s.precision(4);
   s << m * 1e3 << " mm";
+  return s.str();
+}
+
+std::string seconds(double t) {
+  std::ostringstream s;
+  s.precision(6);
+  s << t << " s";
   return s.str();
 }
 
@@ -123,14 +133,21 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadTaskOptions& options
     throw Error("payload task: the recording interval must be in (0, 0.01] s");
   {
     const double frames = options_.path.duration_s() / options_.recordInterval_s;
+    // Each frame keeps about 2 kB (States' q, u, udot, torques, stick points) per condition.
+    if (frames > kMaxFrames)
+      throw Error("payload task: the recording interval " + seconds(options_.recordInterval_s) + " gives " +
+                  std::to_string(std::llround(frames)) + " frames over the path's " +
+                  seconds(options_.path.duration_s()) + "; at most " + std::to_string(kMaxFrames) + " are allowed");
     if (std::abs(frames - std::round(frames)) > 1e-9 * std::max(1.0, frames))
-      throw Error("payload task: the recording interval " + std::to_string(options_.recordInterval_s) +
-                  " s does not divide the path's duration " + std::to_string(options_.path.duration_s()) +
-                  " s (so the last frame would miss the end of the path)");
+      throw Error("payload task: the recording interval " + seconds(options_.recordInterval_s) +
+                  " does not divide the path's duration " + seconds(options_.path.duration_s()) +
+                  " (so the last frame would miss the end of the path)");
   }
   if (!(options_.integratorAccuracy > 0) || options_.integratorAccuracy > 1e-2)
     throw Error("payload task: integrator accuracy must be in (0, 1e-2]");
-  if (!(options_.hold_s >= 0) || !std::isfinite(options_.hold_s)) throw Error("payload task: hold time must be >= 0 s");
+  if (!(options_.hold_s >= 0) || !(options_.hold_s <= kMaxHold_s))
+    throw Error("payload task: the hold time must be in [0, " + std::to_string(static_cast<int>(kMaxHold_s)) +
+                "] s (the passive start-up transient settles within a few seconds)");
   buildScene();
 }
 

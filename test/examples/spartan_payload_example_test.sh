@@ -41,12 +41,19 @@ expect_error() {  # expect_error NAME PATTERN ARGS...
   [[ $rc -ne 0 ]] || fail "$name: exit code 0"
   [[ "$(grep -c . "$dir/stderr")" -eq 1 ]] || fail "$name: expected one stderr line, got: $(cat "$dir/stderr")"
   grep -q "^error: .*$pattern" "$dir/stderr" || fail "$name: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
-  [[ ! -e "$dir/bad/summary.csv" ]] || fail "$name: a summary was written"
+  [[ ! -e "$dir/bad" ]] || fail "$name: the output folder was created"
 }
 expect_error "no output" "--output DIR is required" --conditions rigid_suited
 expect_error "unknown condition" "unknown condition 'floating_suited'" --output "$dir/bad" --conditions floating_suited
 expect_error "bad interval" "--interval must be a number in (0, 0.01]" --output "$dir/bad" --interval 0.05
 expect_error "unknown option" "unknown option '--speed'" --output "$dir/bad" --speed 2
+expect_error "repeated condition" "condition 'rigid_suited' is given twice" --output "$dir/bad" --conditions rigid_suited,rigid_suited
+expect_error "empty condition" "unknown condition ''" --output "$dir/bad" --conditions rigid_suited,
+expect_error "too many frames" "gives 1000000 frames" --output "$dir/bad" --interval 1e-5
+expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir/bad" --hold 1e300
+# An output path with a quote and a space: the figures script runs without a shell.
+"$example" --output "$dir/it's a dir" --conditions rigid_unsuited > /dev/null 2> "$dir/stderr" || fail "quoted path: $(cat "$dir/stderr")"
+[[ "$(head -c 4 "$dir/it's a dir/figures/figure_4_3_rigid_stick_figures.png" 2>/dev/null | tail -c 3)" == "PNG" ]] || fail "quoted path: no figure"
 "$example" --help | grep -q "usage: spartan_payload" || fail "--help"
 if [[ $failures -ne 0 ]]; then echo "$failures check(s) failed"; exit 1; fi
 echo "spartan_payload example passed"

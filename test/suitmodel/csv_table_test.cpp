@@ -2,6 +2,7 @@
 #include "emusim/suitmodel/CsvTable.h"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 
 using emusim::CsvTable;
 using Catch::Matchers::Contains;
@@ -22,7 +23,9 @@ TEST_CASE("CsvTable rejects malformed input naming the source, line and column")
                     Contains("f.csv:3") && Contains("column 'b'") && Contains("not a number"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,nan\n", "f.csv").column("b"), Contains("f.csv:2") && Contains("not finite"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,inf\n", "f.csv").column("b"), Contains("not finite"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,1e999\n", "f.csv").column("b"), Contains("not a number"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,1e999\n", "f.csv").column("b"), Contains("f.csv:2") && Contains("not finite"));
+  // An underflow is not an error: the nearest double (here a denormal) is kept.
+  CHECK(CsvTable::parse("a,b\n1,1e-320\n", "f.csv").column("b")[0] == std::strtod("1e-320", nullptr));
   CHECK_THROWS_WITH(CsvTable::parse("a,a\n1,2\n", "f.csv"), Contains("duplicate column 'a'"));
   CHECK_THROWS_WITH(CsvTable::parse("# only a comment\n", "f.csv"), Contains("no header"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n", "f.csv"), Contains("no data rows"));

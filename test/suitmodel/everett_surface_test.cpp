@@ -107,3 +107,13 @@ TEST_CASE("Both interpolations are monotone along legs and keep the validity rul
     }
   }
 }
+
+TEST_CASE("A node spacing too fine for memory is rejected before anything is allocated") {
+  SurfaceOptions o;
+  o.nodeSpacing_deg = 1e-9;  // 1.15e11 nodes over the elbow's 115 deg: once an int overflow
+  const TransitionFamily family = TransitionFamily::generate(MajorLoop::fromCsvFile(test::shippedLoop("elbow")));
+  CHECK_THROWS_WITH(EverettSurface::fromFamily(family, o),
+                    Catch::Matchers::Contains("too fine") && Catch::Matchers::Contains("at most 2001"));
+  o.nodeSpacing_deg = 115.0 / 2000;  // 2001 nodes: the largest grid allowed
+  CHECK(EverettSurface::fromFamily(family, o).nodeCount() == 2001);
+}

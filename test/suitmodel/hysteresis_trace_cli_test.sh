@@ -24,6 +24,11 @@ printf 'angle_deg\n35\n80\n' > "$dir/direct.csv"
 [[ "$(head -1 "$dir/everett.csv")" == "alpha_deg,beta_deg,everett_Nm" ]] || fail "everett header"
 # 0..110 deg in 10-degree steps: 12 nodes, 12*13/2 = 78 rows with beta <= alpha.
 [[ "$(($(wc -l < "$dir/everett.csv") - 1))" -eq 78 ]] || fail "everett grid row count"
+# The ankle is the thesis's linear fit (a zero-width loop, no memory): 0.068 N m/deg from 0 deg.
+printf 'angle_deg\n10\n-10\n10\n' > "$dir/ankle.csv"
+"$tool" --joint ankle --input "$dir/ankle.csv" --output "$dir/ankle_out.csv" || fail "ankle run"
+awk -F, 'NR > 1 { d = $2 - 0.068 * $1; if (d * d > 1e-20) { print "FAIL: ankle " $0; bad = 1 } } END { exit bad }' \
+  "$dir/ankle_out.csv" || failures=$((failures + 1))
 "$tool" --help | grep -q "usage: hysteresis_trace" || fail "--help"
 
 expect_error() {  # expect_error NAME PATTERN ARGS...
@@ -51,6 +56,8 @@ expect_error "unknown option" "unknown option '--speed'" --joint elbow --input "
 expect_error "bad initial" "--initial must be" --joint elbow --input "$dir/motion.csv" --initial sideways
 expect_error "bad step" "--everett expects a number" --joint elbow --everett fine
 expect_error "both modes" "exactly one of --input" --joint elbow --input "$dir/motion.csv" --everett 2
+expect_error "grid too fine" "1e-09 deg is too fine for the 115 deg range.*at most 2001" --joint elbow --input "$dir/motion.csv" --node-spacing 1e-9
+expect_error "everett too fine" "gives 19167 angles.*at most 2001" --joint elbow --everett 0.006
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"

@@ -136,6 +136,32 @@ TEST_CASE("Simulated suit torque equals the standalone model on the same angles"
         Approx(arm.suit->getSuitTorque_Nm(samples.back())).margin(1e-12));
 }
 
+TEST_CASE("A reversed, offset suit angle maps torque and damping onto the coordinate") {
+  // theta = -q + 100 deg. The generalized force on q is dtheta/dq * (-f(theta) - c thetadot)
+  // = f(theta) - c qdot; the standalone model gives f on the same theta.
+  SuitJoint joint = elbowJoint(10.0);
+  joint.sign = -1.0;
+  joint.offset_rad = rad(100);
+  Arm arm(joint);
+  SimTK::State s = arm.system.getDefaultState();
+  arm.elbow.setOneQ(s, 0, rad(20));  // theta = 80 deg
+  arm.system.realize(s, SimTK::Stage::Position);
+  arm.suit->initializeHistory(s);
+  arm.system.realize(s, SimTK::Stage::Dynamics);
+  const PreisachModel& m = *joint.model;
+  const double f = m.torque_Nm(m.makeHistory(InitialBranch::Ascending, rad(80)), rad(80));
+  REQUIRE(std::abs(f) > 1.0);  // a torque large enough for a sign error to show
+  CHECK(arm.suit->getAngle_rad(s) == Approx(rad(80)).margin(1e-15));
+  CHECK(arm.system.getMobilityForces(s, SimTK::Stage::Dynamics)[0] == Approx(f).margin(1e-12));
+  // Moving: qdot = 0.3 rad/s, thetadot = -0.3 rad/s, against the ascending branch, so the
+  // history starts with a reversal at 80 deg (same torque there) and damping adds -c qdot.
+  arm.elbow.setOneU(s, 0, 0.3);
+  arm.suit->initializeHistory(s);
+  arm.system.realize(s, SimTK::Stage::Dynamics);
+  CHECK(!arm.suit->getHistory(s).rising());
+  CHECK(arm.system.getMobilityForces(s, SimTK::Stage::Dynamics)[0] == Approx(f - 10.0 * 0.3).margin(1e-12));
+}
+
 TEST_CASE("A copied State carries the suit's memory: both copies continue identically") {
   Arm arm(elbowJoint(), 9.81);
   SimTK::State s = arm.system.getDefaultState();
@@ -172,7 +198,8 @@ TEST_CASE("1000 cycles of small oscillation keep the history bounded and the tor
   Arm arm(elbowJoint());
   const DampedSine motion(rad(60), rad(2), 0.0, 2 * SimTK::Pi * 2.0);  // 2 Hz, +-2 deg
   std::vector<SimTK::State> samples;
-  const SimTK::State end = runPrescribed<SimTK::RungeKuttaMersonIntegrator>(arm, motion, 500.0, &samples, 0.5, 1e-5);
+  // Samples every 0.123 s: not a multiple of the 0.5 s period, so they visit every phase.
+  const SimTK::State end = runPrescribed<SimTK::RungeKuttaMersonIntegrator>(arm, motion, 500.0, &samples, 0.123, 1e-5);
   std::size_t largest = 0;
   for (const SimTK::State& s : samples) {
     largest = std::max(largest, arm.suit->getHistory(s).size());

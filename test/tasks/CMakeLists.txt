@@ -1,1 +1,1 @@
-emusim_add_test(tasks_tests SOURCES astronaut_test.cpp payload_task_test.cpp DEPENDS emusim::tasks)
+emusim_add_test(tasks_tests SOURCES astronaut_test.cpp payload_task_test.cpp joint_work_test.cpp DEPENDS emusim::tasks)

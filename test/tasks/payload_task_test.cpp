@@ -239,6 +239,12 @@ TEST_CASE("Bad task options are rejected clearly") {
   o.recordInterval_s = 0.007;  // 10 s / 7 ms is not whole: the last frame would miss the end
   CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("does not divide"));
   o = PayloadTaskOptions{};
+  o.recordInterval_s = 1e-5;  // 10^6 frames: more than the 10^5 allowed
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("gives 1000000 frames") && Contains("at most 100000"));
+  o = PayloadTaskOptions{};
+  o.hold_s = 61;
+  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("hold time must be in [0, 60] s"));
+  o = PayloadTaskOptions{};
   o.payloadMass_kg = -5;
   CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("payload mass"));
   o = PayloadTaskOptions{};

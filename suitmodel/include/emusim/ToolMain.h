@@ -1,6 +1,7 @@
 #pragma once
 // The shared main() of emusim's command-line tools: a usage error exits 2, any other error 1,
-// each reported as one `error: ...` line on stderr.
+// each reported as one `error: ...` line on stderr (a multi-line message, e.g. from Simbody,
+// has its line breaks replaced by "; ").
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,15 +12,26 @@ struct UsageError {
   std::string message;
 };
 
+inline std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  std::string out;
+  for (char c : text) {
+    if (c == '\r') continue;
+    if (c == '\n') out += "; ";
+    else out += c;
+  }
+  return out;
+}
+
 template <class Run>
 int runToolMain(Run&& run, int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const UsageError& u) {
-    std::cerr << "error: " << u.message << " (see --help)\n";
+    std::cerr << "error: " << oneLine(u.message) << " (see --help)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << oneLine(e.what()) << "\n";
     return 1;
   }
 }

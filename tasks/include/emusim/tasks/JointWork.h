@@ -1,7 +1,8 @@
 #pragma once
 // Joint power and work (thesis eq. 4.1-4.2, Appendix F): P = tau * qdot per coordinate,
 // W = integral |P| dt, and its positive (P > 0: the joint does work on the body) and negative
-// parts, by the trapezoidal rule over the recorded frames.
+// parts, by the trapezoidal rule over the recorded frames (P linear between frames, split at its
+// zero crossings).
 #include <vector>
 
 namespace emusim {

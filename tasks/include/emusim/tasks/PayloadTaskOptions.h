@@ -24,13 +24,14 @@ struct PayloadTaskOptions {
   PayloadPath path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.25, 10.0);
   double payloadMass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (data-sources.md 5)
   SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (data-sources.md 5)
-  double recordInterval_s = 0.01;                 // states recorded every 10 ms
+  double recordInterval_s = 0.01;                 // states recorded every 10 ms (at most 100000 frames)
   double integratorAccuracy = 1e-6;               // Runge-Kutta-Merson relative accuracy
   // The astronaut may first hold the payload still for this long (t < 0, not recorded), letting
   // the free joints settle under passive impedance and the suit. Default 0, as the thesis: the
   // pull starts from its initial posture at rest. With the estimated passive biases that posture
   // is not an equilibrium, so a compliant lower body shows a start-up transient (large torques in
   // the first frames); holding removes it but lets the posture drift far from the thesis's.
+  // At most 60 s.
   double hold_s = 0.0;
   std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
   std::string suitFile;                           // empty: models/emu/suit.csv
