@@ -121,6 +121,25 @@ TEST_CASE("Inverse-dynamics round trip: forward dynamics driven by the torques r
     }
 }
 
+TEST_CASE("From the thesis's start, the round-trip error is the frames' discretization") {
+  // Without the hold, the compliant start-up transient limits the round trip (0.12 deg
+  // suited at 10 ms). If that error is the torque sampling between frames, and not a flaw of
+  // the inverse dynamics, it must fall with the interval: cubic torque interpolation gives up
+  // to 8x per halving; observed 4.9x and 5.4x. At least 3x is required.
+  for (bool suited : {false, true}) {
+    double error[2] = {0, 0};
+    const double intervals[2] = {0.01, 0.005};
+    for (int k = 0; k < 2; ++k) {
+      const Run& r = run(LowerBody::Compliant, suited, intervals[k]);
+      const auto q = r.task->replayWithJointTorques(r.result);
+      for (std::size_t f = 0; f < q.size(); ++f)
+        for (std::size_t i = 0; i < q[f].size(); ++i) error[k] = std::max(error[k], std::abs(q[f][i] - r.result.q_rad[f][i]));
+    }
+    INFO((suited ? "suited" : "unsuited") << ": " << error[0] << " rad at 10 ms, " << error[1] << " rad at 5 ms");
+    CHECK(error[1] < error[0] / 3);
+  }
+}
+
 TEST_CASE("Unsuited rigid: the signed joint work balances the kinetic and passive elastic energy") {
   const Run& run0 = run(LowerBody::Rigid, false);
   const PayloadTaskResult& r = run0.result;
