@@ -3,7 +3,9 @@
      <weld> makes frame F (origin1, in link1) coincide with frame M (origin2, in
      link2); humanmodel turns it into a SimTK::Constraint::Weld. The two pelvis halves
      (each carrying half the pelvis mass, so neither leg ends in a massless body) are
-     welded together, as the thesis's SD/FAST model does (loop joint LPELVR). -->
+     welded together, as the thesis's SD/FAST model does (loop joint LPELVR).
+     origin1: the offset between the two hip centres, HIP_WIDTH_M = 0.175 m at
+     1.75 m stature, scaled with stature [E] (generate_astronaut.py). -->
 <loop_closures>
   <weld name="pelvis_closure" link1="pelvis_r" link2="pelvis_l">
     <origin1 xyz="0 0 -0.175" rpy="0 0 0"/>

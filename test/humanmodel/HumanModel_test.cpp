@@ -1,6 +1,7 @@
 // HumanModel: the astronaut as a Simbody system (mass, dof, suit, loop closure, lookup,
 // conventions checked against the thesis's planar geometry).
 #include "TestPaths.h"
+#include "UrdfFixtures.h"
 
 #include "emusim/Error.h"
 #include "emusim/humanmodel/HumanModel.h"
@@ -145,19 +146,7 @@ TEST_CASE("URDF axes become the pin axes: a +0.3 rad elbow rotates the forearm a
 }
 
 TEST_CASE("every URDF joint type builds the matching Simbody mobilizer") {
-  const char* xml = R"(<robot name="types">
-    <link name="base"/>
-    <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="c"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="d"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="e"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="1 0 0"/></joint>
-    <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-    <joint name="j3" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0 0 1"/></joint>
-    <joint name="j4" type="planar"><parent link="c"/><child link="d"/><axis xyz="0 0 1"/></joint>
-    <joint name="j5" type="floating"><parent link="d"/><child link="e"/></joint>
-  </robot>)";
+  const char* xml = emusim_test::jointTypesUrdf();
   const HumanModel model(emusim::UrdfDescription::parse(xml, "types"));
   const SimTK::State& s0 = model.getDefaultState();
   CHECK(s0.getNU() == 1 + 1 + 3 + 6);

@@ -1,6 +1,7 @@
 // UrdfDescription: the parsed description matches the file, and every class of bad URDF is
 // rejected with a message naming the element.
 #include "TestPaths.h"
+#include "UrdfFixtures.h"
 
 #include "emusim/Error.h"
 #include "emusim/humanmodel/UrdfDescription.h"
@@ -183,23 +184,12 @@ TEST_CASE("bad URDF: unreadable file and malformed XML are rejected") {
 
 TEST_CASE("URDF joint types map onto the description (continuous, prismatic, fixed, planar, "
           "floating)") {
-  const char* xml = R"(<robot name="types">
-    <link name="base"/>
-    <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="c"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="d"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <link name="e"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-    <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 2"/></joint>
-    <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-    <joint name="j3" type="fixed"><parent link="b"/><child link="c"/></joint>
-    <joint name="j4" type="planar"><parent link="c"/><child link="d"/><axis xyz="0 0 1"/></joint>
-    <joint name="j5" type="floating"><parent link="d"/><child link="e"/></joint>
-  </robot>)";
+  const char* xml = emusim_test::jointTypesUrdf();
   const UrdfDescription d = UrdfDescription::parse(xml, "types");
   CHECK(d.joint("j1").type == UrdfJointType::Continuous);
   CHECK(d.joint("j1").axis == std::array<double, 3>{{0, 0, 1}});  // normalised
   CHECK(d.joint("j2").type == UrdfJointType::Prismatic);
+  CHECK(d.joint("j2").axis == std::array<double, 3>{{0, 1, 0}});
   CHECK(d.joint("j3").type == UrdfJointType::Fixed);
   CHECK(d.joint("j4").type == UrdfJointType::Planar);
   CHECK(d.joint("j5").type == UrdfJointType::Floating);
