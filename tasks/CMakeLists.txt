@@ -6,6 +6,7 @@ emusim_add_library(tasks
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
     src/PayloadTranslationTask.cpp
+    src/StaticEquilibrium.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp
   DEPENDS emusim::humanmodel emusim::suitjoint

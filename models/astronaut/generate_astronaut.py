@@ -73,20 +73,22 @@ ROM_DEG = {
 # value here is an estimate anchored as stated.
 PASSIVE = {
     # group: (k, b, bias_deg, k_stop, source)
-    "ankle_flexion": (20.0, 0.5, -21.0, 200.0,
-        "k [E] from Riener & Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED "
-        "plantarflexion 21 deg; b [E]; k_stop [E]"),
+    "ankle_flexion": (20.0, 0.5, 0.0, 200.0,
+        "k [E] from Riener & Edrich 1999 slope ~23 N m/rad at 0 deg; bias [D] 0 deg = the thesis's "
+        "initial ankle angle (Appendix E q1 = 90 deg to the horizontal), which section 3.3.2 says "
+        "coincides with the zero-g neutral posture; b [E]; k_stop [E]"),
     "ankle_inversion": (20.0, 0.5, 0.0, 200.0, "[E] as ankle flexion, bias 0"),
     "ankle_rotation": (20.0, 0.5, 0.0, 200.0, "[E] as ankle flexion, bias 0"),
     "knee_flexion": (5.0, 0.5, 47.0, 200.0,
-        "k [E] from Riener & Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; "
-        "b [E]; k_stop [E]"),
-    "hip_flexion": (20.0, 0.5, 50.0, 200.0,
-        "k [E] from Riener & Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; "
+        "k [E] from Riener & Edrich 1999 slope 2.5-5 N m/rad; bias [D] 47 deg = the thesis's "
+        "initial knee angle (Appendix E q2), the zero-g neutral posture by section 3.3.2; b [E]; k_stop [E]"),
+    "hip_flexion": (20.0, 0.5, 52.0, 200.0,
+        "k [E] from Riener & Edrich 1999 slope 10-20 N m/rad; bias [D] 52 deg = the thesis's "
+        "initial hip angle (Appendix E q3 = -52 deg), the zero-g neutral posture by section 3.3.2; "
         "b [E]; k_stop [E]"),
     "hip_adduction": (20.0, 0.5, 0.0, 200.0, "[E] as hip flexion, bias 0"),
     "hip_rotation": (20.0, 0.5, 0.0, 200.0, "[E] as hip flexion, bias 0"),
-    "lumbar_flexion": (20.0, 0.5, 0.0, 200.0, "[E] lower-body-like stiffness; bias NBP 0 deg"),
+    "lumbar_flexion": (20.0, 0.5, 0.0, 200.0, "k [E] lower-body-like stiffness; bias [D] 0 deg = the thesis's initial lumbar angle (Appendix E initconds)"),
     "lumbar_bending": (20.0, 0.5, 0.0, 200.0, "[E]"),
     "lumbar_rotation": (20.0, 0.5, 0.0, 200.0, "[E]"),
     "shoulder_flexion": (2.0, 0.5, 36.0, 200.0,
@@ -430,8 +432,11 @@ class Model:
                "     [q_min, q_max]; stiff stops of stiffness k_stop outside (see humanmodel README",
                "     for the two stop laws). Units: k and k_stop N m/rad, b N m s/rad, angles deg.",
                "     The thesis's own constants (jointcontrol.h) are not printed in Appendix E:",
-               "     every k, b and k_stop is an estimate [E]; q_bias is the zero-g neutral body",
-               "     posture (thesis 3.3.2.1), NBP_UNVERIFIED [E] (data-sources.md section 4);",
+               "     every k, b and k_stop is an estimate [E]. q_bias is the angle at which the",
+               "     distal segment rests in zero gravity (thesis 3.3.2.1). Lower body (ankle, knee,",
+               "     hip, lumbar): the thesis's initial posture, since 3.3.2 says it 'coincides",
+               "     roughly with human zero-gravity neutral posture' [D]. Arms: the zero-g neutral",
+               "     body posture (NASA-STD-3000 figure), NBP_UNVERIFIED [E] (models/astronaut/README.md);",
                "     q_min/q_max are the URDF limits (ranges of motion, sources in the URDF). -->",
                "<passive_joints>"]
         for name, group in self.coordinates:

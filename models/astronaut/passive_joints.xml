@@ -4,40 +4,43 @@
      [q_min, q_max]; stiff stops of stiffness k_stop outside (see humanmodel README
      for the two stop laws). Units: k and k_stop N m/rad, b N m s/rad, angles deg.
      The thesis's own constants (jointcontrol.h) are not printed in Appendix E:
-     every k, b and k_stop is an estimate [E]; q_bias is the zero-g neutral body
-     posture (thesis 3.3.2.1), NBP_UNVERIFIED [E] (data-sources.md section 4);
+     every k, b and k_stop is an estimate [E]. q_bias is the angle at which the
+     distal segment rests in zero gravity (thesis 3.3.2.1). Lower body (ankle, knee,
+     hip, lumbar): the thesis's initial posture, since 3.3.2 says it 'coincides
+     roughly with human zero-gravity neutral posture' [D]. Arms: the zero-g neutral
+     body posture (NASA-STD-3000 figure), NBP_UNVERIFIED [E] (models/astronaut/README.md);
      q_min/q_max are the URDF limits (ranges of motion, sources in the URDF). -->
 <passive_joints>
   <coordinate name="r_ankle_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-20" q_max_deg="20" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
   <coordinate name="r_ankle_inversion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-25" q_max_deg="35" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
-  <coordinate name="r_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="-21" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
+  <coordinate name="r_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
+              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [D] 0 deg = the thesis's initial ankle angle (Appendix E q1 = 90 deg to the horizontal), which section 3.3.2 says coincides with the zero-g neutral posture; b [E]; k_stop [E]"/>
   <coordinate name="r_knee_flexion" k_Nm_per_rad="5" b_Nms_per_rad="0.5" q_bias_deg="47" q_min_deg="0" q_max_deg="130" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [D] 47 deg = the thesis's initial knee angle (Appendix E q2), the zero-g neutral posture by section 3.3.2; b [E]; k_stop [E]"/>
   <coordinate name="r_hip_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="r_hip_adduction" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
-  <coordinate name="r_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="50" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
+  <coordinate name="r_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="52" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
+              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [D] 52 deg = the thesis's initial hip angle (Appendix E q3 = -52 deg), the zero-g neutral posture by section 3.3.2; b [E]; k_stop [E]"/>
   <coordinate name="l_ankle_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-20" q_max_deg="20" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
   <coordinate name="l_ankle_inversion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-25" q_max_deg="35" k_stop_Nm_per_rad="200"
               source="[E] as ankle flexion, bias 0"/>
-  <coordinate name="l_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="-21" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [E] NBP_UNVERIFIED plantarflexion 21 deg; b [E]; k_stop [E]"/>
+  <coordinate name="l_ankle_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-50" q_max_deg="20" k_stop_Nm_per_rad="200"
+              source="k [E] from Riener &amp; Edrich 1999 slope ~23 N m/rad at 0 deg; bias [D] 0 deg = the thesis's initial ankle angle (Appendix E q1 = 90 deg to the horizontal), which section 3.3.2 says coincides with the zero-g neutral posture; b [E]; k_stop [E]"/>
   <coordinate name="l_knee_flexion" k_Nm_per_rad="5" b_Nms_per_rad="0.5" q_bias_deg="47" q_min_deg="0" q_max_deg="130" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [E] NBP_UNVERIFIED 47 deg; b [E]; k_stop [E]"/>
+              source="k [E] from Riener &amp; Edrich 1999 slope 2.5-5 N m/rad; bias [D] 47 deg = the thesis's initial knee angle (Appendix E q2), the zero-g neutral posture by section 3.3.2; b [E]; k_stop [E]"/>
   <coordinate name="l_hip_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
   <coordinate name="l_hip_adduction" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-45" q_max_deg="45" k_stop_Nm_per_rad="200"
               source="[E] as hip flexion, bias 0"/>
-  <coordinate name="l_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="50" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
-              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [E] NBP_UNVERIFIED 50 deg; b [E]; k_stop [E]"/>
+  <coordinate name="l_hip_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="52" q_min_deg="-15" q_max_deg="125" k_stop_Nm_per_rad="200"
+              source="k [E] from Riener &amp; Edrich 1999 slope 10-20 N m/rad; bias [D] 52 deg = the thesis's initial hip angle (Appendix E q3 = -52 deg), the zero-g neutral posture by section 3.3.2; b [E]; k_stop [E]"/>
   <coordinate name="lumbar_flexion" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-30" q_max_deg="75" k_stop_Nm_per_rad="200"
-              source="[E] lower-body-like stiffness; bias NBP 0 deg"/>
+              source="k [E] lower-body-like stiffness; bias [D] 0 deg = the thesis's initial lumbar angle (Appendix E initconds)"/>
   <coordinate name="lumbar_bending" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-35" q_max_deg="35" k_stop_Nm_per_rad="200"
               source="[E]"/>
   <coordinate name="lumbar_rotation" k_Nm_per_rad="20" b_Nms_per_rad="0.5" q_bias_deg="0" q_min_deg="-40" q_max_deg="40" k_stop_Nm_per_rad="200"

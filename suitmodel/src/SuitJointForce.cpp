@@ -18,6 +18,7 @@ const SuitJointForce& SuitJointForce::addTo(SimTK::MultibodySystem& system, SimT
     throw Error("suit joint '" + joint.name + "': sign must be +1 or -1");
   if (!std::isfinite(joint.offset_rad) || !(joint.damping_NmsPerRad >= 0.0) || !std::isfinite(joint.damping_NmsPerRad))
     throw Error("suit joint '" + joint.name + "': offset must be finite and damping finite and >= 0");
+  if (!std::isfinite(joint.torqueScale)) throw Error("suit joint '" + joint.name + "': torque scale must be finite");
   if (qIndex < 0) throw Error("suit joint '" + joint.name + "': negative coordinate index");
   auto* impl = new SuitJointForce(forces, mobod, qIndex, joint);
   SimTK::Force::Custom(forces, impl);  // the force owns impl
@@ -78,7 +79,7 @@ double SuitJointForce::getAngleRate_radPerS(const SimTK::State& state) const {
 }
 
 double SuitJointForce::getSuitTorque_Nm(const SimTK::State& state) const {
-  return joint_.model->torque_Nm(getHistory(state), getAngle_rad(state));
+  return joint_.torqueScale * joint_.model->torque_Nm(getHistory(state), getAngle_rad(state));
 }
 
 double SuitJointForce::getGeneralizedForce_Nm(const SimTK::State& state) const {

@@ -1,5 +1,7 @@
 #include "emusim/tasks/PayloadTranslationTask.h"
 
+#include "emusim/tasks/StaticEquilibrium.h"
+
 #include "emusim/Error.h"
 #include "emusim/humanmodel/Posture.h"
 #include "emusim/suitmodel/ModelFiles.h"
@@ -251,6 +253,46 @@ void PayloadTranslationTask::buildScene() {
   if (worst > 1e-8)
     throw Error("payload task: assembly left the hands " + mm(worst) + " from the payload (unreachable start?)");
   astronaut_->initializeSuit(initial_);
+  startShift_rad_.assign(m.getCoordinates().size(), 0.0);
+  if (options_.equilibriumStart && options_.lowerBody == LowerBody::Compliant) settleToEquilibrium();
+}
+
+// The compliant body's rest posture with the payload held at its start: the thesis's posture is
+// the initial guess. Every suit joint's history is the one the move from the thesis's posture
+// implies: its initial branch up to the thesis's angle, then a monotone leg to the candidate
+// angle (a first-order reversal curve if the leg runs against the initial branch).
+void PayloadTranslationTask::settleToEquilibrium() {
+  const HumanModel& m = astronaut_->model();
+  std::vector<SimTK::QIndex> freeQ;
+  std::vector<SimTK::UIndex> freeU;
+  for (const HumanModel::Coordinate& c : m.getCoordinates()) {
+    if (!c.hasScalarQ) throw Error("payload task: coordinate '" + c.name + "' is not a scalar angle (equilibrium start)");
+    freeQ.push_back(c.q);
+    freeU.push_back(c.u);
+  }
+  struct Leg {
+    const SuitJointForce* joint;
+    double start_rad;
+    PreisachHistory start;
+  };
+  std::vector<Leg> legs;
+  for (const SuitJointForce* j : astronaut_->suitJoints())
+    legs.push_back({j, j->getAngle_rad(initial_), j->getHistory(initial_)});
+  const auto onLegs = [&legs](SimTK::State& s) {
+    for (const Leg& leg : legs) {
+      PreisachHistory h = leg.start;
+      const double move = leg.joint->getAngle_rad(s) - leg.start_rad;
+      if ((h.rising() ? move : -move) < 0) leg.joint->joint().model->recordReversal(h, leg.start_rad);
+      leg.joint->setHistory(s, h);
+    }
+  };
+  const SimTK::Vector thesisQ = initial_.getQ();
+  try {
+    equilibrium_ = solveStaticEquilibrium(m.getSystem(), initial_, freeQ, freeU, onLegs);
+  } catch (const Error& e) {
+    throw Error("payload task " + conditionName() + ": no equilibrium start near the thesis's posture (" + e.what() + ")");
+  }
+  for (std::size_t i = 0; i < freeQ.size(); ++i) startShift_rad_[i] = initial_.getQ()[freeQ[i]] - thesisQ[freeQ[i]];
 }
 
 void PayloadTranslationTask::lockForCondition(SimTK::State& state) const {
@@ -293,6 +335,11 @@ PayloadTaskResult PayloadTranslationTask::run(const std::function<void(double)>&
   PayloadTaskResult r;
   r.condition = conditionName();
   for (const HumanModel::Coordinate& c : m.getCoordinates()) r.coordinates.push_back(c.name);
+  for (const SuitJointForce* sj : astronaut_->suitJoints()) {
+    r.suitJoints.push_back(sj->joint().name);
+    r.suitJointCoordinates.push_back(sj->joint().coordinate);
+  }
+  r.startShift_rad = startShift_rad_;
   const int nc = m.getNumCoordinates();
   const double tEnd = options_.path.duration_s();
   const int frames = static_cast<int>(std::llround(tEnd / options_.recordInterval_s));
@@ -328,8 +375,23 @@ PayloadTaskResult PayloadTranslationTask::run(const std::function<void(double)>&
     snaps.push_back(std::move(snap));
     r.kineticEnergy_J.push_back(system.calcKineticEnergy(rec));
     double suitWork = 0;
-    for (const SuitJointForce* sj : astronaut_->suitJoints()) suitWork += sj->getAbsorbedWork_J(rec);
+    std::vector<double> angle, rate, hysteresis, damping, work;
+    for (const SuitJointForce* sj : astronaut_->suitJoints()) {
+      suitWork += sj->getAbsorbedWork_J(rec);
+      angle.push_back(sj->getAngle_rad(rec));
+      rate.push_back(sj->getAngleRate_radPerS(rec));
+      hysteresis.push_back(sj->getSuitTorque_Nm(rec));
+      damping.push_back(sj->joint().damping_NmsPerRad * rate.back());
+      work.push_back(sj->getAbsorbedWork_J(rec));
+    }
     r.suitWork_J.push_back(suitWork);
+    if (!astronaut_->suitJoints().empty()) {
+      r.suitAngle_rad.push_back(std::move(angle));
+      r.suitAngleRate_radPerS.push_back(std::move(rate));
+      r.suitHysteresisTorque_Nm.push_back(std::move(hysteresis));
+      r.suitDampingTorque_Nm.push_back(std::move(damping));
+      r.suitJointWork_J.push_back(std::move(work));
+    }
     const SimTK::Vec3 pP = payload_.getBodyOriginLocation(rec);
     r.payloadDisplacement_m.push_back(~(pP - payloadStart) * pathDir);
     double handErr = 0, consErr = 0;

@@ -17,6 +17,11 @@ struct SuitJoint {
   double offset_rad = 0.0;
   double damping_NmsPerRad = 10.0;            // c, thesis Appendix E: 10 N m s/rad
   InitialBranch initialBranch = InitialBranch::Ascending;  // the thesis's choice
+  // Multiplies the hysteresis torque f (not the damping): a loop of scaled amplitude, exactly
+  // (the Everett function is linear in the loop's torques). For sensitivity studies; 1 = the
+  // loop as tabulated. A negative value reverses the torque and makes the joint an active,
+  // non-passive element (used only to test the sign of the thesis's ankle fit).
+  double torqueScale = 1.0;
 };
 
 }  // namespace emusim

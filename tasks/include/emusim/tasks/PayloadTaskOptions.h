@@ -33,6 +33,13 @@ struct PayloadTaskOptions {
   // the first frames); holding removes it but lets the posture drift far from the thesis's.
   // At most 60 s.
   double hold_s = 0.0;
+  // Start from static equilibrium (default): with a compliant lower body the thesis's posture is
+  // only the initial guess of a static solve (StaticEquilibrium.h) of the whole body, payload
+  // held at its start, under the passive joints and the suit; the pull then starts with no
+  // start-up transient. false: start in the thesis's posture as it is (a transient follows
+  // wherever it is not an equilibrium). No effect with a rigid lower body, whose arms the hand
+  // path and the axial holds determine completely.
+  bool equilibriumStart = true;
   std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
   std::string suitFile;                           // empty: models/emu/suit.csv
 

@@ -26,6 +26,15 @@ struct PayloadTaskResult {
   std::vector<double> kineticEnergy_J;         // human + suit + payload
   std::vector<double> passiveElasticEnergy_J;  // of the passive joint law
   std::vector<double> suitWork_J;              // work done on the suit so far (all suit joints)
+  // The suit joints' own share, [frame][suit joint] (suited runs only; empty otherwise):
+  // suit angle theta and its rate, hysteresis torque f, damping torque c*thetadot (both in the
+  // suit angle's sense: positive resists increasing theta) and the work the astronaut has done
+  // on the joint so far, int (f + c thetadot) thetadot dt.
+  std::vector<std::string> suitJoints, suitJointCoordinates;
+  std::vector<std::vector<double>> suitAngle_rad, suitAngleRate_radPerS, suitHysteresisTorque_Nm,
+      suitDampingTorque_Nm, suitJointWork_J;
+  // Start posture minus the thesis's posture, per coordinate (rad; see equilibriumStart).
+  std::vector<double> startShift_rad;
   // Named points for stick figures: [frame][point] = x, y, z in Ground (m).
   std::vector<std::string> stickPointNames;
   std::vector<std::vector<double>> stickPoints_m;

@@ -21,6 +21,7 @@
 #include "emusim/tasks/Astronaut.h"
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/PayloadTaskResult.h"
+#include "emusim/tasks/StaticEquilibrium.h"
 
 #include <functional>
 #include <memory>
@@ -49,6 +50,10 @@ public:
   // options().hold_s (deterministic; the kinematic phase and the replay both start from it).
   SimTK::State stateAtStart() const;
   const SimTK::MobilizedBody& payload() const { return payload_; }
+  // Equilibrium start minus the thesis's assembled posture, per coordinate (rad; all zero unless
+  // options().equilibriumStart and a compliant lower body), and how the solve went.
+  const std::vector<double>& startShift_rad() const { return startShift_rad_; }
+  const StaticEquilibriumReport& equilibriumReport() const { return equilibrium_; }
 
   // Forward dynamics driven by the given joint torques, with the prescribed drive, the locks and
   // the axial holds removed: the passive element acts on the actual state and the tabulated
@@ -59,6 +64,7 @@ public:
 private:
   void buildScene();
   void lockForCondition(SimTK::State& state) const;
+  void settleToEquilibrium();
 
   class ReplayTorques;   // Force element applying tabulated joint torques (replay only)
   class StateRecorder;   // periodic reporter: interpolated States every recordInterval_s
@@ -72,6 +78,8 @@ private:
   std::vector<SimTK::ConstraintIndex> handWelds_, axialHolds_;
   std::vector<int> lockedCoordinates_;          // indices in the model's coordinates
   SimTK::State initial_;
+  std::vector<double> startShift_rad_;
+  StaticEquilibriumReport equilibrium_;
 };
 
 }  // namespace emusim
