@@ -9,7 +9,9 @@
 #include "emusim/suitmodel/FileOutput.h"
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/suitmodel/Units.h"
-#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/suitmodel/SuitDefinition.h"
+#include "emusim/tasks/PayloadTaskRunner.h"
+#include "emusim/tasks/SensitivityStudy.h"
 #include "emusim/tasks/StudyReport.h"
 
 #include <fcntl.h>
@@ -18,7 +20,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +28,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -36,17 +36,24 @@
 namespace {
 
 const char* kUsage =
-    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--jobs N] [--replay] [--no-figures]\n"
+    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--jobs N] [--replay]\n"
+    "                       [--thesis-start] [--sensitivity] [--no-figures]\n"
     "\n"
     "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition\n"
     "and writes DIR/summary.csv, DIR/checks.csv, DIR/report.md, one folder per condition\n"
     "(coordinates.mot in degrees, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv)\n"
-    "and DIR/figures/*.png.\n"
+    "DIR/suit_major_loops.csv and DIR/figures/*.png. The study is built in a temporary folder beside DIR\n"
+    "and moved into place only when complete.\n"
     "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
     "                     compliant_suited (default: all four)\n"
     "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
     "  --jobs N           conditions run on N threads (default: the number of cores)\n"
     "  --hold S           hold the payload still for S seconds before the pull (default 0, as the thesis)\n"
+    "  --thesis-start     start the compliant body in the thesis's posture as it is, not in the static\n"
+    "                     equilibrium next to it (shows the start-up transient)\n"
+    "  --sensitivity      also rerun the four conditions with every estimated parameter group at -/+30 %\n"
+    "                     (and the ankle suit sign flipped): DIR/sensitivity.csv, sensitivity_findings.csv\n"
+    "                     and a robustness mark per finding in report.md (needs all four conditions)\n"
     "  --replay           also run the forward-dynamics round trip of the inverse-dynamics torques\n"
     "                     (replay_max_angle_error_deg in checks.csv; -1 when not run)\n"
     "  --no-figures       do not call the plotting script\n";
@@ -96,12 +103,27 @@ void runPlotScript(const std::string& script, const std::string& dir) {
     throw emusim::Error("the data files are written, but the plotting script failed; see " + log);
 }
 
+// Replaces `dir` by the complete study in `tmp` (same parent folder): an old study there is moved
+// aside first and removed after, so a failure never leaves a mix of old and new conditions.
+void installStudy(const std::filesystem::path& tmp, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
+  if (fs::exists(dir)) {
+    fs::rename(dir, old, ec);
+    if (ec) throw emusim::Error(dir.string() + ": cannot replace the existing folder (" + ec.message() + "); the new study is in " + tmp.string());
+  }
+  fs::rename(tmp, dir, ec);
+  if (ec) throw emusim::Error(dir.string() + ": cannot move the study into place (" + ec.message() + "); it is in " + tmp.string());
+  fs::remove_all(old, ec);
+}
+
 int run(int argc, char** argv) {
   std::string dir;
-  std::vector<std::string> conditions{"rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
+  std::vector<std::string> conditions = emusim::studyConditions();
   double interval = 0.01, hold = 0.0;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool replay = false, figures = true;
+  bool replay = false, figures = true, sensitivity = false, thesisStart = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -131,133 +153,130 @@ int run(int argc, char** argv) {
       jobs = static_cast<int>(n);
     } else if (a == "--replay") replay = true;
     else if (a == "--no-figures") figures = false;
+    else if (a == "--sensitivity") sensitivity = true;
+    else if (a == "--thesis-start") thesisStart = true;
     else throw Usage{"unknown option '" + a + "'"};
   }
   if (dir.empty()) throw Usage{"--output DIR is required"};
   if (conditions.empty()) throw Usage{"--conditions is empty"};
   for (std::size_t k = 0; k < conditions.size(); ++k) {
     const std::string& c = conditions[k];
-    if (c != "rigid_unsuited" && c != "rigid_suited" && c != "compliant_unsuited" && c != "compliant_suited")
+    const auto& known = emusim::studyConditions();
+    if (std::find(known.begin(), known.end(), c) == known.end())
       throw Usage{"unknown condition '" + c + "' (known: rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited)"};
     if (std::find(conditions.begin(), conditions.begin() + static_cast<long>(k), c) != conditions.begin() + static_cast<long>(k))
       throw Usage{"condition '" + c + "' is given twice"};
   }
+  if (sensitivity && conditions.size() != emusim::studyConditions().size()) throw Usage{"--sensitivity needs all four conditions"};
 
   const auto wall0 = std::chrono::steady_clock::now();
-  std::vector<emusim::PayloadTaskResult> results;
-  std::vector<emusim::ConditionOutcome> outcomes;
-  std::vector<emusim::JointSummary> summary;
-  double simulation_s = 0, id_s = 0, replay_s = 0;
   const std::string taskFile = emusim::modelFile("tasks/spartan_payload.csv");
   emusim::PayloadTaskOptions base = emusim::PayloadTaskOptions::fromTaskFile(taskFile);
   base.recordInterval_s = interval;
   base.hold_s = hold;
+  base.equilibriumStart = !thesisStart;
   std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
-  // Build the tasks one after the other (model files, urdfdom's global console handler), then
-  // run them on `jobs` threads: each task owns its Simbody system, the suit surfaces are shared
-  // read-only.
-  std::vector<std::unique_ptr<emusim::PayloadTranslationTask>> tasks;
-  for (const std::string& c : conditions) {
-    emusim::PayloadTaskOptions o = base;
-    o.lowerBody = c.rfind("rigid", 0) == 0 ? emusim::LowerBody::Rigid : emusim::LowerBody::Compliant;
-    o.suited = c.find("_suited") != std::string::npos;
-    tasks.push_back(std::make_unique<emusim::PayloadTranslationTask>(o));
-  }
-  results.resize(conditions.size());
-  outcomes.resize(conditions.size());
-  std::vector<double> replayWall(conditions.size(), 0.0);
-  std::vector<std::string> failures(conditions.size());
-  // Longest first (compliant before rigid, suited before unsuited: measured run times), so the
-  // threads finish together; results keep the requested order.
-  std::vector<std::size_t> order(conditions.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  const auto expectedCost = [&](std::size_t k) {
-    return 2 * (tasks[k]->options().lowerBody == emusim::LowerBody::Compliant) + tasks[k]->options().suited;
-  };
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return expectedCost(a) > expectedCost(b); });
-  std::atomic<std::size_t> next{0};
-  std::mutex printing;
+  std::vector<emusim::PayloadTaskOptions> options;
+  for (const std::string& c : conditions) options.push_back(emusim::conditionOptions(base, c));
   const auto phase0 = std::chrono::steady_clock::now();
-  auto worker = [&]() {
-    for (std::size_t n = next++; n < order.size(); n = next++) {
-      const std::size_t k = order[n];
-      try {
-        const emusim::PayloadTranslationTask& task = *tasks[k];
-        results[k] = task.run();
-        const emusim::PayloadTaskResult& r = results[k];
-        emusim::ConditionOutcome& out = outcomes[k];
-        out.lowerBody = task.options().lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant";
-        out.suit = task.options().suited ? "suited" : "unsuited";
-        out.result = &r;
-        out.joints = emusim::summarizeJoints(r, out.lowerBody, out.suit);
-        out.payloadDisplacement_m = r.payloadDisplacement_m.back();
-        for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
-        for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
-        for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
-        if (replay) {
-          const auto t0 = std::chrono::steady_clock::now();
-          const auto q = task.replayWithJointTorques(r);
-          replayWall[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          double worst = 0;
-          for (std::size_t f = 0; f < q.size(); ++f)
-            for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.q_rad[f][i]));
-          out.replayMaxAngleError_deg = worst * emusim::kDegPerRad;
-        }
-        const std::lock_guard<std::mutex> lock(printing);
-        std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s%s\n",
-                    conditions[k].c_str(), r.integratorSteps, r.simulationWall_s, r.inverseDynamicsWall_s,
-                    replay ? (", replay " + std::to_string(replayWall[k]).substr(0, 4) + " s").c_str() : "");
+  std::vector<emusim::PayloadRun> runs =
+      emusim::runPayloadTasks(options, jobs, replay, [&](std::size_t k, const emusim::PayloadRun& run) {
+        const emusim::PayloadTaskResult& r = run.result;
+        std::printf("  %-20s done: scene %.2f s (%d equilibrium iterations), %d integrator steps, simulation %.2f s, "
+                    "inverse dynamics %.2f s%s\n",
+                    conditions[k].c_str(), r.sceneWall_s, r.equilibriumIterations, r.integratorSteps, r.simulationWall_s,
+                    r.inverseDynamicsWall_s,
+                    replay ? (", replay " + std::to_string(run.replayWall_s).substr(0, 4) + " s").c_str() : "");
         std::fflush(stdout);
-      } catch (const std::exception& e) {
-        failures[k] = e.what();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(conditions.size())); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  for (const std::string& f : failures)
-    if (!f.empty()) throw emusim::Error(f);
+      });
   const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase0).count();
+  std::vector<emusim::ConditionOutcome> outcomes;
+  std::vector<emusim::JointSummary> summary;
+  double simulation_s = 0, id_s = 0, replay_s = 0;
   for (std::size_t k = 0; k < conditions.size(); ++k) {
-    simulation_s += results[k].simulationWall_s;
-    id_s += results[k].inverseDynamicsWall_s;
-    replay_s += replayWall[k];
-    summary.insert(summary.end(), outcomes[k].joints.begin(), outcomes[k].joints.end());
+    const emusim::PayloadTaskOptions& o = options[k];
+    outcomes.push_back(emusim::makeConditionOutcome(runs[k].result, o.lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant",
+                                                    o.suited ? "suited" : "unsuited"));
+    outcomes.back().replayMaxAngleError_deg = runs[k].replayMaxAngleError_deg;
+    simulation_s += runs[k].result.simulationWall_s;
+    id_s += runs[k].result.inverseDynamicsWall_s;
+    replay_s += runs[k].replayWall_s;
+    summary.insert(summary.end(), outcomes.back().joints.begin(), outcomes.back().joints.end());
   }
-  // Files only once every condition has run: a failure leaves no partial study behind.
+  emusim::requireFiniteSummary(summary);
+  std::unique_ptr<emusim::SensitivitySummary> sens;
+  if (sensitivity) {
+    std::cout << "sensitivity: " << emusim::standardSensitivityVariants().size() << " variants x 4 conditions on " << jobs
+              << " thread(s)...\n";
+    std::fflush(stdout);
+    sens = std::make_unique<emusim::SensitivitySummary>(emusim::runSensitivityStudy(base, jobs));
+    std::printf("sensitivity: %.1f s wall\n", sens->wall_s);
+  }
+
+  // Everything goes into a temporary folder beside DIR, moved into place when complete.
+  namespace fs = std::filesystem;
+  const fs::path target = fs::absolute(dir);
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) throw emusim::Error(dir + ": cannot create the output directory");
+  fs::create_directories(target.parent_path(), ec);
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the study's temporary folder");
+  struct Cleanup {
+    fs::path path;
+    bool keep = false;
+    ~Cleanup() {
+      std::error_code e;
+      if (!keep) fs::remove_all(path, e);
+    }
+  } cleanup{tmp};
   for (std::size_t k = 0; k < conditions.size(); ++k) {
-    const std::string folder = dir + "/" + conditions[k];
-    std::filesystem::create_directories(folder, ec);
-    emusim::writeConditionFiles(results[k], folder);
+    const std::string folder = tmp.string() + "/" + conditions[k];
+    fs::create_directories(folder, ec);
+    emusim::writeConditionFiles(runs[k].result, folder);
   }
   std::ostringstream setup;
   setup << "Task (" << taskFile << "): " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
         << base.payloadSize_m[0] << " x " << base.payloadSize_m[1] << " x " << base.payloadSize_m[2]
         << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
-        << interval << " s; the pull starts " << (hold > 0 ? "after holding the payload still for " + std::to_string(hold) + " s" : std::string("from the thesis's initial posture at rest"))
+        << interval << " s; the pull starts "
+        << (thesisStart ? std::string("from the thesis's initial posture at rest (--thesis-start)")
+                        : std::string("from the static equilibrium next to the thesis's initial posture (compliant) or from "
+                                      "that posture (rigid)"))
+        << (hold > 0 ? ", after holding the payload still for " + std::to_string(hold) + " s" : std::string())
         << "; Runge-Kutta-Merson, accuracy " << base.integratorAccuracy
         << ". Joint torques: inverse dynamics with the hand/pelvis constraint multipliers chosen to minimise the sum of "
            "squared joint torques, no force left on the payload (drive removed); passive impedance is part of the joint "
            "torque, the suit is a load.\n";
-  emusim::writeFileAtomically(dir + "/summary.csv", emusim::summaryCsv(summary));
-  emusim::writeFileAtomically(dir + "/checks.csv", emusim::checksCsv(outcomes));
-  emusim::writeFileAtomically(dir + "/report.md",
+  const std::string out = tmp.string();
+  emusim::writeFileAtomically(out + "/summary.csv", emusim::summaryCsv(summary));
+  emusim::writeFileAtomically(out + "/checks.csv", emusim::checksCsv(outcomes));
+  emusim::writeFileAtomically(
+      out + "/suit_major_loops.csv",
+      emusim::suitMajorLoopsCsv(emusim::SuitDefinition::readFile(emusim::modelFile("emu/suit.csv")).joints()));
+  if (sens) {
+    emusim::writeFileAtomically(out + "/sensitivity.csv", emusim::sensitivityCsv(*sens));
+    emusim::writeFileAtomically(out + "/sensitivity_findings.csv", emusim::sensitivityFindingsCsv(*sens));
+  }
+  emusim::writeFileAtomically(out + "/report.md",
                               emusim::studyReportMarkdown(outcomes, emusim::modelFile("tasks/spartan_thesis_work.csv"),
                                                           emusim::modelFile("tasks/spartan_thesis_torque_differential.csv"),
-                                                          setup.str()));
+                                                          setup.str(), sens.get()));
   double figures_s = 0;
+  std::string figureError;
   if (figures) {
     const std::string script = scriptPath();
     if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
     const auto t0 = std::chrono::steady_clock::now();
-    runPlotScript(script, dir);
+    try {
+      runPlotScript(script, out);
+    } catch (const emusim::Error& e) {
+      figureError = e.what();
+    }
     figures_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  installStudy(tmp, target);
+  cleanup.keep = true;
+  if (!figureError.empty()) throw emusim::Error(figureError + " (the study's data files are in " + dir + ")");
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   std::printf("\n%-10s %-9s %-9s %10s %10s %10s %12s %12s %10s\n", "lower", "suit", "joint", "work_J", "pos_J", "neg_J",
@@ -277,7 +296,8 @@ int run(int argc, char** argv) {
               simulation_s, id_s, replay_s);
   std::printf("wall: the %zu conditions on %d thread(s) %.2f s, figures %.2f s, total %.2f s\n", conditions.size(),
               std::min<int>(jobs, static_cast<int>(conditions.size())), phase_s, figures_s, total_s);
-  std::cout << "wrote " << dir << "/summary.csv, checks.csv, report.md" << (figures ? ", figures/" : "") << "\n";
+  std::cout << "wrote " << dir << "/summary.csv, checks.csv, report.md" << (sens ? ", sensitivity.csv" : "")
+            << (figures ? ", figures/" : "") << "\n";
   return 0;
 }
 

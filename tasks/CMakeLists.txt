@@ -3,9 +3,12 @@ emusim_add_library(tasks
   SOURCES
     src/Astronaut.cpp
     src/JointWork.cpp
+    src/ModelScaling.cpp
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
+    src/PayloadTaskRunner.cpp
     src/PayloadTranslationTask.cpp
+    src/SensitivityStudy.cpp
     src/StaticEquilibrium.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp
@@ -13,3 +16,5 @@ emusim_add_library(tasks
   SIMBODY)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(emusim_tasks PRIVATE Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # PayloadTaskRunner's thread pool

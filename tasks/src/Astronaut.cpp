@@ -5,15 +5,28 @@
 
 namespace emusim {
 
-std::unique_ptr<Astronaut> Astronaut::build(const AstronautOptions& options, const std::string& suitFile) {
+std::unique_ptr<Astronaut> Astronaut::build(const AstronautOptions& options, const std::string& suitFile,
+                                            const ModelScaling& scaling) {
   std::unique_ptr<Astronaut> a(new Astronaut);
-  a->model_ = HumanModel::makeAstronaut(options);
+  const std::string path = suitFile.empty() ? modelFile("emu/suit.csv") : suitFile;
+  std::vector<SuitJoint> joints;
+  if (options.suited) joints = SuitDefinition::readFile(path).joints();
+  std::vector<std::string> loops;
+  for (const SuitJoint& j : joints) loops.push_back(suitLoopName(j.name));
+  if (!options.suited) loops = {"shoulder", "elbow", "knee", "ankle"};  // names still checked
+  scaling.validate(loops);
+  AstronautOptions scaled = options;
+  const auto edit = options.editPassiveJoints;
+  scaled.editPassiveJoints = [edit, scaling](std::vector<PassiveJointParameters>& p) {
+    if (edit) edit(p);
+    scaling.applyTo(p);
+  };
+  a->model_ = HumanModel::makeAstronaut(scaled);
   a->suited_ = options.suited;
   if (!options.suited) return a;
-  const std::string path = suitFile.empty() ? modelFile("emu/suit.csv") : suitFile;
-  const SuitDefinition suit = SuitDefinition::readFile(path);
   HumanModel& m = *a->model_;
-  for (const SuitJoint& joint : suit.joints()) {
+  for (SuitJoint& joint : joints) {
+    scaling.applyTo(joint);
     if (m.findCoordinateIndex(joint.coordinate) < 0)
       throw Error(path + ": suit joint '" + joint.name + "' names coordinate '" + joint.coordinate +
                   "', which the astronaut model does not have");

@@ -44,12 +44,6 @@ private:
   PayloadPath path_;
 };
 
-bool isLowerBody(const std::string& coordinate) {
-  for (const char* part : {"ankle", "knee", "hip", "lumbar"})
-    if (coordinate.find(part) != std::string::npos) return true;
-  return false;
-}
-
 std::string mm(double m) {
   std::ostringstream s;
   s.precision(4);
@@ -148,9 +142,10 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadTaskOptions& options
   if (!(options_.integratorAccuracy > 0) || options_.integratorAccuracy > 1e-2)
     throw Error("payload task: integrator accuracy must be in (0, 1e-2]");
   if (!(options_.hold_s >= 0) || !(options_.hold_s <= kMaxHold_s))
-    throw Error("payload task: the hold time must be in [0, " + std::to_string(static_cast<int>(kMaxHold_s)) +
-                "] s (the passive start-up transient settles within a few seconds)");
+    throw Error("payload task: the hold time must be in [0, " + std::to_string(static_cast<int>(kMaxHold_s)) + "] s");
+  const auto wall0 = std::chrono::steady_clock::now();
   buildScene();
+  sceneWall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 }
 
 std::string PayloadTranslationTask::conditionName() const {
@@ -163,7 +158,7 @@ void PayloadTranslationTask::buildScene() {
   ao.suited = options_.suited;
   ao.loopClosures = true;
   ao.passiveJoints = true;
-  astronaut_ = Astronaut::build(ao, options_.suitFile);
+  astronaut_ = Astronaut::build(ao, options_.suitFile, options_.scaling);
   HumanModel& m = astronaut_->model();
   const Posture posture =
       Posture::readFile(options_.postureFile.empty() ? modelFile("astronaut/initial_posture.xml") : options_.postureFile);
@@ -300,7 +295,7 @@ void PayloadTranslationTask::lockForCondition(SimTK::State& state) const {
   if (options_.lowerBody != LowerBody::Rigid) return;
   std::set<SimTK::MobilizedBodyIndex> locked;
   for (const HumanModel::Coordinate& c : m.getCoordinates())
-    if (isLowerBody(c.name) && locked.insert(c.mobod).second)
+    if (isLowerBodyCoordinate(c.name) && locked.insert(c.mobod).second)
       m.getMatter().getMobilizedBody(c.mobod).lock(state, SimTK::Motion::Position);
   // The pelvis loop is then made of locked mobilizers only, whose multipliers Simbody leaves
   // undefined (NaN, notes/simbody-3.7.md 6): the loop carries no information while locked.
@@ -340,6 +335,8 @@ PayloadTaskResult PayloadTranslationTask::run(const std::function<void(double)>&
     r.suitJointCoordinates.push_back(sj->joint().coordinate);
   }
   r.startShift_rad = startShift_rad_;
+  r.equilibriumIterations = equilibrium_.iterations;
+  r.sceneWall_s = sceneWall_s_;
   const int nc = m.getNumCoordinates();
   const double tEnd = options_.path.duration_s();
   const int frames = static_cast<int>(std::llround(tEnd / options_.recordInterval_s));

@@ -63,25 +63,41 @@ StaticEquilibriumReport solveStaticEquilibrium(const SimTK::MultibodySystem& sys
   StaticEquilibriumReport report;
   state.updU() = 0;
   if (n == 0) return report;
+  const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
   const Evaluator ev{system, freeQ, freeU, onPositionsChanged};
   Eigen::VectorXd q(n);
   for (Eigen::Index i = 0; i < n; ++i) q[i] = state.getQ()[freeQ[static_cast<std::size_t>(i)]];
   ev.setQ(state, q);
-
-  Eigen::VectorXd r = ev.forceResidual(state);
+  system.realize(state, SimTK::Stage::Velocity);  // calcP and calcG need it
   Eigen::MatrixXd P = ev.constraintJacobian(state);
   const Eigen::Index m = P.rows();
+  {
+    SimTK::Matrix G;
+    matter.calcG(state, G);
+    if (G.nrow() != m)
+      throw Error("static equilibrium: only holonomic constraints may be enabled (found " + std::to_string(G.nrow() - m) +
+                  " velocity or acceleration constraint equations)");
+  }
+  // Force equations r_f(q) + P_f(q)^T lambda, with P^T lambda from one operator call.
+  const auto forceEquations = [&](SimTK::State& s, const Eigen::VectorXd& l) {
+    Eigen::VectorXd f = ev.forceResidual(s);
+    if (m == 0) return f;
+    SimTK::Vector lambda(static_cast<int>(m)), gtl;
+    for (Eigen::Index j = 0; j < m; ++j) lambda[static_cast<int>(j)] = l[j];
+    matter.multiplyByGTranspose(s, lambda, gtl);
+    for (Eigen::Index i = 0; i < n; ++i) f[i] += gtl[freeU[static_cast<std::size_t>(i)]];
+    return f;
+  };
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
   // Start with the multipliers that balance as much of the force as the constraints can.
-  Eigen::VectorXd lambda = m > 0 ? Eigen::VectorXd(P.transpose().completeOrthogonalDecomposition().solve(-r))
-                                 : Eigen::VectorXd(0);
-  auto residual = [&](const Eigen::VectorXd& rf, const Eigen::MatrixXd& Pf, const Eigen::VectorXd& e,
-                      const Eigen::VectorXd& l) {
+  if (m > 0) lambda = P.transpose().completeOrthogonalDecomposition().solve(-ev.forceResidual(state));
+  const auto residual = [&](SimTK::State& s, const Eigen::VectorXd& l) {
     Eigen::VectorXd R(n + m);
-    R.head(n) = rf + Pf.transpose() * l;
-    R.tail(m) = e;
+    R.head(n) = forceEquations(s, l);
+    R.tail(m) = ev.constraintError(s);
     return R;
   };
-  Eigen::VectorXd R = residual(r, P, ev.constraintError(state), lambda);
+  Eigen::VectorXd R = residual(state, lambda);
   auto converged = [&](const Eigen::VectorXd& Rv) {
     return Rv.head(n).lpNorm<Eigen::Infinity>() <= options.forceTolerance_Nm &&
            (m == 0 || Rv.tail(m).lpNorm<Eigen::Infinity>() <= options.constraintTolerance);
@@ -96,17 +112,17 @@ StaticEquilibriumReport solveStaticEquilibrium(const SimTK::MultibodySystem& sys
       throw Error(msg.str());
     }
     ++report.iterations;
-    // Jacobian of the force equations at fixed lambda (includes the constraints' geometric
-    // stiffness through P_f(q)^T lambda), by central differences.
+    // Jacobian of the force equations at fixed lambda (it includes the constraints' geometric
+    // stiffness through P_f(q)^T lambda), by central differences; the constraint rows are P_f.
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n + m, n + m);
     for (Eigen::Index i = 0; i < n; ++i) {
       Eigen::VectorXd qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
       ev.setQ(state, qp);
-      const Eigen::VectorXd fp = ev.forceResidual(state) + ev.constraintJacobian(state).transpose() * lambda;
+      const Eigen::VectorXd fp = forceEquations(state, lambda);
       ev.setQ(state, qm);
-      const Eigen::VectorXd fm = ev.forceResidual(state) + ev.constraintJacobian(state).transpose() * lambda;
+      const Eigen::VectorXd fm = forceEquations(state, lambda);
       J.block(0, i, n, 1) = (fp - fm) / (2 * h);
     }
     J.block(0, n, n, m) = P.transpose();
@@ -119,18 +135,14 @@ StaticEquilibriumReport solveStaticEquilibrium(const SimTK::MultibodySystem& sys
       qNew = q + alpha * step.head(n);
       lNew = lambda + alpha * step.tail(m);
       ev.setQ(state, qNew);
-      const Eigen::VectorXd rNew = ev.forceResidual(state);
-      const Eigen::MatrixXd PNew = ev.constraintJacobian(state);
-      RNew = residual(rNew, PNew, ev.constraintError(state), lNew);
-      if (RNew.norm() < R.norm() || converged(RNew)) {
-        P = PNew;
-        break;
-      }
+      RNew = residual(state, lNew);
+      if (RNew.norm() < R.norm() || converged(RNew)) break;
     }
     q = qNew;
     lambda = lNew;
     R = RNew;
     ev.setQ(state, q);
+    system.realize(state, SimTK::Stage::Velocity);
     P = ev.constraintJacobian(state);
   }
   ev.setQ(state, q);

@@ -6,6 +6,7 @@
 #include "emusim/suitmodel/Units.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace emusim {
 
@@ -105,6 +106,68 @@ void writeConditionFiles(const PayloadTaskResult& r, const std::string& folder) 
     stick += "\n";
   }
   writeFileAtomically(folder + "/stick_points.csv", stick);
+  if (!r.suitJoints.empty()) writeFileAtomically(folder + "/suit_joints.csv", suitJointsCsv(r));
+}
+
+std::string suitJointsCsv(const PayloadTaskResult& r) {
+  if (r.suitJoints.empty()) return "";
+  std::string s =
+      "# The suit joints' own share, condition " + r.condition +
+      ". Suit angle theta = sign * coordinate + offset (models/emu/suit.csv), deg.\n"
+      "# hysteresis torque f and damping torque c*thetadot: positive resists increasing theta (N m); passive torque: the\n"
+      "# astronaut's own passive joint torque on the same coordinate (generalized force, coordinate's sense, N m);\n"
+      "# suit power (f + c*thetadot)*thetadot (W) and suit work, its integral since t = 0 (J): work done on the suit.\n";
+  s += "time_s";
+  for (const std::string& j : r.suitJoints)
+    s += "," + j + "_suit_angle_deg," + j + "_hysteresis_torque_Nm," + j + "_damping_torque_Nm," + j + "_passive_torque_Nm," + j +
+         "_suit_power_W," + j + "_suit_work_J";
+  s += "\n";
+  std::vector<std::size_t> coord;
+  for (const std::string& c : r.suitJointCoordinates) coord.push_back(coordinateIndex(r, c));
+  for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+    s += formatFullPrecision(r.time_s[f]);
+    for (std::size_t j = 0; j < r.suitJoints.size(); ++j) {
+      const double rate = r.suitAngleRate_radPerS[f][j];
+      const double power = (r.suitHysteresisTorque_Nm[f][j] + r.suitDampingTorque_Nm[f][j]) * rate;
+      s += "," + formatFullPrecision(r.suitAngle_rad[f][j] * kDegPerRad) + "," + formatFullPrecision(r.suitHysteresisTorque_Nm[f][j]) +
+           "," + formatFullPrecision(r.suitDampingTorque_Nm[f][j]) + "," + formatFullPrecision(r.passiveTorque_Nm[f][coord[j]]) + "," +
+           formatFullPrecision(power) + "," + formatFullPrecision(r.suitJointWork_J[f][j] - r.suitJointWork_J[0][j]);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string suitMajorLoopsCsv(const std::vector<SuitJoint>& joints, int samples) {
+  if (samples < 2) throw Error("suit major loops: at least 2 samples");
+  std::string s = "suit_joint,angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n";
+  for (const SuitJoint& j : joints) {
+    const PreisachModel& m = *j.model;
+    const double lo = m.surface().minAngle_rad(), hi = m.surface().maxAngle_rad();
+    const PreisachHistory up = m.makeHistory(InitialBranch::Ascending, lo);
+    const PreisachHistory down = m.makeHistory(InitialBranch::Descending, hi);
+    for (int k = 0; k < samples; ++k) {
+      const double a = lo + (hi - lo) * k / (samples - 1);
+      s += j.name + "," + formatFullPrecision(a * kDegPerRad) + "," + formatFullPrecision(j.torqueScale * m.torque_Nm(up, a)) + "," +
+           formatFullPrecision(j.torqueScale * m.torque_Nm(down, a)) + "\n";
+    }
+  }
+  return s;
+}
+
+void requireFiniteSummary(const std::vector<JointSummary>& rows) {
+  for (const JointSummary& j : rows) {
+    const std::pair<const char*, double> values[] = {{"work", j.work.work_J},
+                                                     {"positive work", j.work.positiveWork_J},
+                                                     {"negative work", j.work.negativeWork_J},
+                                                     {"max torque", j.maxTorque_Nm},
+                                                     {"min torque", j.minTorque_Nm},
+                                                     {"final angle", j.finalAngle_deg}};
+    for (const auto& [what, v] : values)
+      if (!std::isfinite(v))
+        throw Error("payload study: " + j.lowerBody + " " + j.suit + " " + j.joint + ": the " + what +
+                    " is not finite; no study files written");
+  }
 }
 
 std::string summaryCsv(const std::vector<JointSummary>& rows) {

@@ -3,11 +3,12 @@
 #include "emusim/Error.h"
 #include "emusim/suitmodel/CsvTable.h"
 #include "emusim/suitmodel/FileOutput.h"
+#include "emusim/suitmodel/Units.h"
+#include "emusim/tasks/SensitivityStudy.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 namespace emusim {
 namespace {
@@ -18,9 +19,10 @@ std::string fmt(double v, int digits = 2) {
   return b;
 }
 
-std::string percent(double larger, double smaller) {
-  if (!(std::abs(smaller) > 1e-12)) return "--";
-  return fmt(100.0 * (larger - smaller) / std::abs(smaller), 0) + " %";
+std::string sci(double v) {  // self-checks: small numbers stay visible
+  char b[64];
+  std::snprintf(b, sizeof b, "%.2e", v);
+  return b;
 }
 
 const ConditionOutcome* find(const std::vector<ConditionOutcome>& o, const std::string& lower, const std::string& suit) {
@@ -35,39 +37,198 @@ const JointSummary& joint(const ConditionOutcome& c, const std::string& name) {
   throw Error("payload study report: no joint '" + name + "'");
 }
 
-// "total" is what the thesis's table sums: shoulder and elbow (Table 4.1), the six joints (4.3).
-double jointWork(const ConditionOutcome& c, const std::string& name, const std::string& table = "4.3") {
-  if (name != "total") return joint(c, name).work.work_J;
-  double sum = 0;
-  if (table == "4.1") return joint(c, "shoulder").work.work_J + joint(c, "elbow").work.work_J;
-  for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"}) sum += joint(c, j).work.work_J;
-  return sum;
+double work(const ConditionOutcome& c, const std::string& name) { return joint(c, name).work.work_J; }
+
+std::size_t frameNear(const std::vector<double>& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t f = 0; f < times.size(); ++f)
+    if (std::abs(times[f] - t) < std::abs(times[best] - t)) best = f;
+  return best;
 }
 
-std::string yesNo(bool reproduced) { return reproduced ? "**reproduced**" : "**not reproduced**"; }
+// Integral of c * thetadot^2 dt of one suit joint (trapezoidal over the frames).
+double dampingWork_J(const PayloadTaskResult& r, std::size_t j) {
+  double w = 0;
+  for (std::size_t f = 1; f < r.time_s.size(); ++f) {
+    const double p0 = r.suitDampingTorque_Nm[f - 1][j] * r.suitAngleRate_radPerS[f - 1][j];
+    const double p1 = r.suitDampingTorque_Nm[f][j] * r.suitAngleRate_radPerS[f][j];
+    w += 0.5 * (p0 + p1) * (r.time_s[f] - r.time_s[f - 1]);
+  }
+  return w;
+}
+
+std::size_t suitIndex(const PayloadTaskResult& r, const std::string& name) {
+  const auto it = std::find(r.suitJoints.begin(), r.suitJoints.end(), name);
+  if (it == r.suitJoints.end()) throw Error("payload study report: no suit joint '" + name + "'");
+  return static_cast<std::size_t>(it - r.suitJoints.begin());
+}
 
 }  // namespace
 
+ConditionOutcome makeConditionOutcome(const PayloadTaskResult& r, const std::string& lowerBody, const std::string& suit) {
+  ConditionOutcome out;
+  out.lowerBody = lowerBody;
+  out.suit = suit;
+  out.result = &r;
+  out.joints = summarizeJoints(r, lowerBody, suit);
+  out.payloadDisplacement_m = r.payloadDisplacement_m.empty() ? 0.0 : r.payloadDisplacement_m.back();
+  for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
+  for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
+  for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
+  return out;
+}
+
+double thesisTotalWork_J(const ConditionOutcome& c, const std::string& table) {
+  if (table == "4.1") return work(c, "shoulder") + work(c, "elbow");
+  if (table != "4.3") throw Error("payload study report: no thesis table '" + table + "'");
+  double sum = 0;
+  for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"}) sum += work(c, j);
+  return sum;
+}
+
+std::string premiumText(double suited, double unsuited, double threshold) {
+  const double larger = std::max(suited, unsuited), smaller = std::min(suited, unsuited);
+  if (!(std::abs(smaller) >= threshold)) return "--";
+  return fmt(100.0 * (larger - smaller) / std::abs(smaller), 0) + " % (" + (suited >= unsuited ? "suited" : "unsuited") + ")";
+}
+
+StartUpCheck checkStartUp(const ConditionOutcome& c, double window_s, double floor_Nm) {
+  const PayloadTaskResult& r = *c.result;
+  StartUpCheck s;
+  for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
+    double early = 0, late = 0;
+    for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+      double& peak = r.time_s[f] < window_s ? early : late;
+      peak = std::max(peak, std::abs(r.jointTorque_Nm[f][i]));
+    }
+    s.maxTorqueEarly_Nm = std::max(s.maxTorqueEarly_Nm, early);
+    s.maxTorqueLate_Nm = std::max(s.maxTorqueLate_Nm, late);
+    if (late >= floor_Nm && early / late > s.worstRatio) {
+      s.worstRatio = early / late;
+      s.worstCoordinate = r.coordinates[i];
+    }
+    if (!r.udot_radPerS2.empty()) s.maxAbsUDotAtStart = std::max(s.maxAbsUDotAtStart, std::abs(r.udot_radPerS2[0][i]));
+    const double shift = i < r.startShift_rad.size() ? std::abs(r.startShift_rad[i]) * kDegPerRad : 0.0;
+    if (shift > s.maxStartShift_deg) {
+      s.maxStartShift_deg = shift;
+      s.maxStartShiftCoordinate = r.coordinates[i];
+    }
+  }
+  const std::size_t cut = frameNear(r.time_s, window_s);
+  for (const JointSummary& j : c.joints) {
+    s.workEarly_J += j.work.cumulativeWork_J[cut];
+    s.workTotal_J += j.work.work_J;
+  }
+  return s;
+}
+
+std::vector<Finding> evaluateFindings(const std::vector<ConditionOutcome>& outcomes) {
+  std::vector<Finding> out;
+  auto add = [&](int n, const std::string& thesis, const std::string& rule, const std::string& ours, bool ok) {
+    out.push_back({n, thesis, rule, ours, ok});
+  };
+  const ConditionOutcome* ru = find(outcomes, "rigid", "unsuited");
+  const ConditionOutcome* rs = find(outcomes, "rigid", "suited");
+  const ConditionOutcome* cu = find(outcomes, "compliant", "unsuited");
+  const ConditionOutcome* cs = find(outcomes, "compliant", "suited");
+  if (ru && rs) {
+    double lowMax = 0;
+    for (const ConditionOutcome* c : {ru, rs})
+      for (const char* j : {"ankle", "knee", "hip", "wrist"}) lowMax = std::max(lowMax, work(*c, j));
+    const double active = std::min({work(*ru, "shoulder"), work(*ru, "elbow"), work(*rs, "shoulder"), work(*rs, "elbow")});
+    add(1, "Rigid: ankle, knee, hip and wrist do no net work; shoulder and elbow do appreciable work (4.2.1)",
+        "max work of ankle/knee/hip/wrist < 5 % of the smaller shoulder/elbow work (ankle, knee, hip: true by "
+        "construction, they are locked; the wrist is the real test)",
+        sci(lowMax) + " J vs " + fmt(active, 3) + " J", lowMax < 0.05 * active);
+    const double rsh = work(*rs, "shoulder") / std::max(work(*ru, "shoulder"), 1e-12);
+    const double rel = work(*rs, "elbow") / std::max(work(*ru, "elbow"), 1e-12);
+    const double rtot = thesisTotalWork_J(*rs, "4.1") / std::max(thesisTotalWork_J(*ru, "4.1"), 1e-12);
+    add(2, "Rigid: the suit multiplies shoulder work (27x), raises elbow work (3.1x) and total work (5.7x) (Table 4.1, 5.2)",
+        "suited/unsuited: shoulder >= 3, elbow > 1, shoulder+elbow total >= 2",
+        "shoulder " + fmt(rsh, 1) + "x, elbow " + fmt(rel, 1) + "x, total " + fmt(rtot, 1) + "x", rsh >= 3 && rel > 1 && rtot >= 2);
+    double dq = 0;
+    for (std::size_t k = 0; k < ru->joints.size(); ++k)
+      for (std::size_t f = 0; f < std::min(ru->joints[k].angle_deg.size(), rs->joints[k].angle_deg.size()); ++f)
+        dq = std::max(dq, std::abs(ru->joints[k].angle_deg[f] - rs->joints[k].angle_deg[f]));
+    add(3, "Rigid: suited and unsuited postures are identical (Figure 4.3)",
+        "max angle difference < 0.01 deg (expected by construction: the locks and axial holds leave the arms no free "
+        "degree of freedom; this checks the integration)",
+        sci(dq) + " deg", dq < 0.01);
+  }
+  if (cu && cs) {
+    const double dk = std::abs(joint(*cs, "knee").finalAngle_deg - joint(*cu, "knee").finalAngle_deg);
+    const double dh = std::abs(joint(*cs, "hip").finalAngle_deg - joint(*cu, "hip").finalAngle_deg);
+    add(4, "Compliant: knee and hip angles differ by less than 2 deg suited vs unsuited (4.2.2)", "final |difference| < 2 deg",
+        "knee " + fmt(dk, 2) + " deg, hip " + fmt(dh, 2) + " deg", dk < 2 && dh < 2);
+    const double plantar = joint(*cu, "ankle").finalAngle_deg - joint(*cs, "ankle").finalAngle_deg;
+    add(5, "Compliant: the suited ankle ends about 12 deg more plantar-flexed than the unsuited (4.2.2)",
+        "suited final ankle angle at least 6 deg below unsuited (+ = dorsiflexion)", fmt(plantar, 2) + " deg more plantar-flexed",
+        plantar >= 6);
+    const ConditionOutcome* c2[2] = {cu, cs};
+    const std::size_t at = frameNear(cu->result->time_s, 0.805 * cu->result->time_s.back());  // the Table 4.2 instant
+    bool pattern = true;
+    std::string ours;
+    for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow"}) {
+      double peak[2];
+      for (int k = 0; k < 2; ++k) peak[k] = std::abs(joint(*c2[k], j).torque_Nm[at]);
+      const bool suitedLarger = peak[1] > peak[0];
+      pattern = pattern && suitedLarger == (std::string(j) != "elbow");
+      ours += std::string(j) + (suitedLarger ? " S" : " U") + "; ";
+    }
+    add(6, "Compliant: peak torques larger suited at ankle, knee, hip and shoulder, unsuited at the elbow (Table 4.2, 5.2)",
+        "which condition has the larger |torque| per joint at the Table 4.2 instant (S/U)", ours, pattern);
+    const double tu = thesisTotalWork_J(*cu, "4.3"), ts = thesisTotalWork_J(*cs, "4.3");
+    add(7, "Compliant: total work lower suited than unsuited (2.01 vs 2.55 J, Table 4.3)",
+        "suited total < unsuited total (the six joints of Table 4.3)", fmt(ts, 2) + " vs " + fmt(tu, 2) + " J", ts < tu);
+    const double ankleRatio = work(*cs, "ankle") / std::max(work(*cu, "ankle"), 1e-12);
+    const double ankleShare = work(*cs, "ankle") / std::max(ts, 1e-12);
+    add(8, "Compliant: suited ankle work about 3x unsuited and most of the suited work (85 %) (Table 4.3, 5.3)",
+        "suited/unsuited ankle work >= 2 and ankle share of suited work >= 50 %",
+        fmt(ankleRatio, 2) + "x, share " + fmt(100 * ankleShare, 0) + " %", ankleRatio >= 2 && ankleShare >= 0.5);
+    const double elbowShare = work(*cu, "elbow") / std::max(tu, 1e-12);
+    add(9, "Compliant, unsuited: the elbow does most of the work (60 %) (5.3)", "elbow share of unsuited work >= 50 %",
+        fmt(100 * elbowShare, 0) + " %", elbowShare >= 0.5);
+  }
+  if (ru && cu && rs && cs) {
+    const double rigidS = thesisTotalWork_J(*rs, "4.1"), compliantS = work(*cs, "shoulder") + work(*cs, "elbow");
+    const double rigidU = thesisTotalWork_J(*ru, "4.1"), compliantU = work(*cu, "shoulder") + work(*cu, "elbow");
+    add(10,
+        "A compliant lower body substantially reduces shoulder and elbow work (5.2). The thesis's own tables support this "
+        "only suited (8.65 -> 0.08 J); unsuited they give 1.53 -> 1.65 J, an increase",
+        "suited shoulder+elbow work compliant < 50 % of rigid (unsuited shown for information)",
+        "suited " + fmt(rigidS, 2) + " -> " + fmt(compliantS, 2) + " J; unsuited " + fmt(rigidU, 2) + " -> " + fmt(compliantU, 2) + " J",
+        compliantS < 0.5 * rigidS);
+  }
+  return out;
+}
+
 std::string checksCsv(const std::vector<ConditionOutcome>& outcomes) {
   std::string s = "lower_body,suit,payload_displacement_m,max_hand_position_error_mm,max_constraint_error,"
-                  "max_payload_residual_N,replay_max_angle_error_deg\n";
-  for (const ConditionOutcome& c : outcomes)
+                  "max_payload_residual_N,replay_max_angle_error_deg,max_torque_first_0_5s_Nm,max_torque_after_0_5s_Nm,"
+                  "work_first_0_5s_J,work_total_J,max_abs_udot_t0_rad_per_s2,max_start_shift_deg\n";
+  for (const ConditionOutcome& c : outcomes) {
+    const StartUpCheck su = checkStartUp(c);
     s += c.lowerBody + "," + c.suit + "," + formatFullPrecision(c.payloadDisplacement_m) + "," +
          formatFullPrecision(c.maxHandError_mm) + "," + formatFullPrecision(c.maxConstraintError) + "," +
-         formatFullPrecision(c.maxPayloadResidual_N) + "," + formatFullPrecision(c.replayMaxAngleError_deg) + "\n";
+         formatFullPrecision(c.maxPayloadResidual_N) + "," + formatFullPrecision(c.replayMaxAngleError_deg) + "," +
+         formatFullPrecision(su.maxTorqueEarly_Nm) + "," + formatFullPrecision(su.maxTorqueLate_Nm) + "," +
+         formatFullPrecision(su.workEarly_J) + "," + formatFullPrecision(su.workTotal_J) + "," +
+         formatFullPrecision(su.maxAbsUDotAtStart) + "," + formatFullPrecision(su.maxStartShift_deg) + "\n";
+  }
   return s;
 }
 
 std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, const std::string& thesisWorkCsv,
-                                const std::string& thesisDifferentialCsv, const std::string& setupText) {
+                                const std::string& thesisDifferentialCsv, const std::string& setupText,
+                                const SensitivitySummary* sensitivity) {
   const CsvTable thesisWork = CsvTable::readFile(thesisWorkCsv);
   const CsvTable diff = CsvTable::readFile(thesisDifferentialCsv);
   std::string md = "# Spartan payload study: emusim against the thesis\n\n" + setupText + "\n";
   md += "> The suit's elbow, shoulder and knee loops are **placeholder estimates** (models/emu/*.csv), "
-        "and every passive-joint constant is an estimate (models/astronaut). Every suited number below "
-        "rests on them; see the discussion at the end.\n\n";
+        "and every passive-joint stiffness and damping is an estimate (models/astronaut). Every suited number below "
+        "rests on them; the sensitivity section says how much each finding depends on them.\n\n";
 
-  // Tables 4.1 and 4.3.
+  // Tables 4.1 and 4.3: the thesis's values and premium as printed, ours computed one way.
   auto workTable = [&](const std::string& table, const std::string& lower, const std::string& title) {
     const ConditionOutcome* u = find(outcomes, lower, "unsuited");
     const ConditionOutcome* s = find(outcomes, lower, "suited");
@@ -76,161 +237,180 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
       md += "(not run: needs both " + lower + " conditions)\n\n";
       return;
     }
-    md += "| joint | thesis unsuited (J) | thesis suited (J) | thesis premium | emusim unsuited (J) | emusim suited (J) | "
-          "emusim premium |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    md += "| joint | thesis unsuited (J) | thesis suited (J) | thesis premium as printed | that premium checked | "
+          "emusim unsuited (J) | emusim suited (J) | emusim premium |\n|---|---:|---:|---:|---|---:|---:|---:|\n";
     const auto t = thesisWork.textColumn("table"), j = thesisWork.textColumn("joint");
     const auto tu = thesisWork.column("unsuited_work_J"), ts = thesisWork.column("suited_work_J");
+    const auto printed = thesisWork.textColumn("premium_as_printed"), note = thesisWork.textColumn("consistency");
     for (std::size_t r = 0; r < thesisWork.rowCount(); ++r) {
       if (t[r] != table) continue;
-      const double eu = jointWork(*u, j[r], table), es = jointWork(*s, j[r], table);
-      const auto premium = [](double a, double b) { return a >= b ? percent(a, b) + " (suited)" : percent(b, a) + " (unsuited)"; };
-      md += "| " + j[r] + " | " + fmt(tu[r]) + " | " + fmt(ts[r]) + " | " + premium(ts[r], tu[r]) + " | " + fmt(eu) + " | " +
-            fmt(es) + " | " + premium(es, eu) + " |\n";
+      const bool total = j[r] == "total";
+      const double eu = total ? thesisTotalWork_J(*u, table) : work(*u, j[r]);
+      const double es = total ? thesisTotalWork_J(*s, table) : work(*s, j[r]);
+      md += "| " + j[r] + " | " + fmt(tu[r]) + " | " + fmt(ts[r]) + " | " + printed[r] + " | " + note[r] + " | " + fmt(eu) +
+            " | " + fmt(es) + " | " + premiumText(es, eu, kPremiumBaseThreshold_J) + " |\n";
     }
-    md += "\nWork = integral of |tau * qdot| dt (thesis eq. 4.1-4.2), right side, sagittal flexion coordinate; "
-          "premium = (larger - smaller) / smaller.\n\n";
+    if (table == "4.3")
+      md += "| lumbar (in neither total) | -- | -- | -- | the thesis does not report it | " + fmt(work(*u, "lumbar")) + " | " +
+            fmt(work(*s, "lumbar")) + " | " + premiumText(work(*s, "lumbar"), work(*u, "lumbar"), kPremiumBaseThreshold_J) + " |\n";
+    md += "\nWork = integral of |tau * qdot| dt, right side, sagittal flexion coordinate. Total = " +
+          std::string(table == "4.1" ? "shoulder + elbow" : "ankle + knee + hip + shoulder + elbow + wrist") +
+          ", the joints the thesis's total sums. emusim premium = (larger - smaller) / smaller, the larger condition "
+          "named; \"--\" where the smaller value is below " + fmt(kPremiumBaseThreshold_J) + " J (the thesis's printed "
+          "resolution).\n\n";
   };
   workTable("4.1", "rigid", "shoulder and elbow work, rigid lower body");
+  const ConditionOutcome* ru = find(outcomes, "rigid", "unsuited");
+  if (ru) {
+    const JointWork& e = joint(*ru, "elbow").work;
+    md += "The work formula: eq. 4.2 is printed signed, W = integral P dt, but only integral |P| dt reproduces the "
+          "tables: for the rigid unsuited elbow emusim gets a signed " + fmt(e.signedWork_J, 3) + " J and an unsigned " +
+          fmt(e.work_J, 3) + " J, against the thesis's 1.37 J. emusim uses |P| throughout.\n\n";
+  }
 
-  // Table 4.2: at the instant of the largest summed |tau_s - tau_u| over the six joints.
+  // Table 4.2.
   md += "## Table 4.2: maximum torque differential, compliant lower body\n\n";
   const ConditionOutcome* cu = find(outcomes, "compliant", "unsuited");
   const ConditionOutcome* cs = find(outcomes, "compliant", "suited");
   if (cu && cs) {
-    // Compared at the thesis's instant, t = 8.05 s of the 10 s pull (deceleration phase), which
-    // also keeps clear of a start-up transient at t = 0.
     const auto& times = cu->result->time_s;
-    const double target = 0.805 * times.back();
-    std::size_t best = 0;
-    for (std::size_t f = 0; f < times.size(); ++f)
-      if (std::abs(times[f] - target) < std::abs(times[best] - target)) best = f;
+    const std::size_t best = frameNear(times, 0.805 * times.back());
     md += "Both at t = " + fmt(times[best]) + " s, the thesis's instant of peak differential (t = 8.05 s, deceleration); "
-          "differential = (larger - smaller) / smaller of |torque|.\n\n";
+          "differential = (larger - smaller) / smaller of |torque|, \"--\" where the smaller is below 0.01 N m.\n\n";
     md += "| joint | thesis larger | thesis differential | emusim larger | emusim differential | emusim unsuited (N m) | "
           "emusim suited (N m) |\n|---|---|---:|---|---:|---:|---:|\n";
     const auto dj = diff.textColumn("joint"), dl = diff.textColumn("larger_condition");
     const auto dp = diff.column("differential_percent");
     for (std::size_t r = 0; r < diff.rowCount(); ++r) {
       const double tu = joint(*cu, dj[r]).torque_Nm[best], ts = joint(*cs, dj[r]).torque_Nm[best];
-      const bool suitedLarger = std::abs(ts) > std::abs(tu);
       const double larger = std::max(std::abs(ts), std::abs(tu)), smaller = std::min(std::abs(ts), std::abs(tu));
-      const bool neither = larger < 1e-6;
+      const bool neither = larger < 0.01;
       md += "| " + dj[r] + " | " + dl[r] + " | " + (dl[r] == "neither" ? "--" : fmt(dp[r], 1) + " %") + " | " +
-            (neither ? "neither" : (suitedLarger ? "suited" : "unsuited")) + " | " + (neither ? "--" : percent(larger, smaller)) +
-            " | " + fmt(tu, 3) + " | " + fmt(ts, 3) + " |\n";
+            (neither ? "neither" : (std::abs(ts) > std::abs(tu) ? "suited" : "unsuited")) + " | " +
+            (smaller < 0.01 ? std::string("--") : fmt(100.0 * (larger - smaller) / smaller, 0) + " %") + " | " + fmt(tu, 3) +
+            " | " + fmt(ts, 3) + " |\n";
     }
     md += "\n";
   } else {
     md += "(not run: needs both compliant conditions)\n\n";
   }
   workTable("4.3", "compliant", "total work, compliant lower body");
+  md += "Other figures of the thesis, checked against its own tables: section 5.3's \"26.7 % lower\" (see the total "
+        "row above); section 5.3's \"a full 77% lower than the rigid condition\" is 2.01 J (Table 4.3, six joints) "
+        "against 8.65 J (Table 4.1, shoulder and elbow only) = 76.8 % lower, totals over different joints, and section "
+        "5.4 attributes the same 77 % to \"the shoulder and elbow joints\", whose compliant suited work (0.08 J) is 99 % "
+        "lower; the 85 % ankle share (1.71 / 2.01) and the unsuited 60 % elbow and 22 % ankle shares (of 2.55 J) follow "
+        "from Table 4.3.\n\n";
 
-  // Qualitative findings.
-  md += "## Qualitative findings of thesis sections 4.2 and 5.2-5.3\n\n| # | thesis finding | rule applied to emusim's numbers | emusim | verdict |\n|---|---|---|---|---|\n";
-  const ConditionOutcome* ru = find(outcomes, "rigid", "unsuited");
+  // Findings with their robustness.
+  md += "## Qualitative findings of thesis sections 4.2 and 5.2-5.3\n\n| # | thesis finding | rule applied to emusim's "
+        "numbers | emusim | verdict | robustness (+/-" +
+        (sensitivity ? std::to_string(static_cast<int>(std::lround(100 * sensitivity->fraction))) : std::string("30")) +
+        " %) |\n|---|---|---|---|---|---|\n";
+  for (const Finding& f : evaluateFindings(outcomes)) {
+    std::string robust = "not run (spartan_payload --sensitivity)";
+    if (sensitivity) {
+      std::string flips;
+      const Robustness r = findingRobustness(*sensitivity, f.number, &flips);
+      robust = std::string("**") + robustnessName(r) + "**" + (flips.empty() ? "" : ": " + std::string(f.holds ? "fails" : "holds") + " with " + flips);
+    }
+    md += "| " + std::to_string(f.number) + " | " + f.thesis + " | " + f.rule + " | " + f.ours + " | " +
+          (f.holds ? "**reproduced**" : "**not reproduced**") + " | " + robust + " |\n";
+  }
+  md += "\n";
+  if (sensitivity) md += sensitivityMarkdown(*sensitivity);
+
+  // Start-up evidence.
+  md += "## Start: equilibrium, no transient\n\nCompliant conditions start from the static equilibrium of the whole body "
+        "with the payload held at its start (passive joints and suit; the thesis's posture is the initial guess). "
+        "Rigid conditions have no free degree of freedom at the start. Evidence per condition: the largest |joint torque| "
+        "in the first 0.5 s against the largest over 0.5-10 s (all coordinates; the worst single coordinate among those "
+        "above 0.05 N m), the work of the reported joints in the first 0.5 s against the whole task, the largest joint "
+        "acceleration at t = 0, and how far the start lies from the thesis's posture.\n\n";
+  md += "| condition | max torque 0-0.5 s (N m) | max torque 0.5-10 s (N m) | worst coordinate early/late | work 0-0.5 s (J) | "
+        "work total (J) | max udot(0) (rad/s^2) | start shift from the thesis's posture |\n"
+        "|---|---:|---:|---|---:|---:|---:|---|\n";
+  for (const ConditionOutcome& c : outcomes) {
+    const StartUpCheck s = checkStartUp(c);
+    md += "| " + c.lowerBody + " " + c.suit + " | " + fmt(s.maxTorqueEarly_Nm, 3) + " | " + fmt(s.maxTorqueLate_Nm, 3) + " | " +
+          s.worstCoordinate + " " + fmt(s.worstRatio, 2) + " | " + fmt(s.workEarly_J, 4) + " | " + fmt(s.workTotal_J, 3) + " | " +
+          sci(s.maxAbsUDotAtStart) + " | " +
+          (s.maxStartShiftCoordinate.empty() ? std::string("none") : fmt(s.maxStartShift_deg, 2) + " deg (" + s.maxStartShiftCoordinate + ")") +
+          " |\n";
+  }
+  md += "\n";
+  for (const ConditionOutcome* c : {cu, cs}) {
+    if (!c) continue;
+    md += "Start posture, " + c->lowerBody + " " + c->suit + " (right side, deg; thesis -> emusim start): ";
+    for (const JointSummary& j : c->joints) {
+      const std::size_t i = coordinateIndex(*c->result, j.coordinate);
+      const double shift = c->result->startShift_rad.empty() ? 0.0 : c->result->startShift_rad[i] * kDegPerRad;
+      md += j.joint + " " + fmt(j.initialAngle_deg - shift, 1) + " -> " + fmt(j.initialAngle_deg, 1) + "; ";
+    }
+    md += "\n\n";
+  }
+
+  // The suit's own share.
   const ConditionOutcome* rs = find(outcomes, "rigid", "suited");
-  int n = 0;
-  auto row = [&](const std::string& finding, const std::string& rule, const std::string& ours, bool ok) {
-    md += "| " + std::to_string(++n) + " | " + finding + " | " + rule + " | " + ours + " | " + yesNo(ok) + " |\n";
-  };
-  if (ru && rs) {
-    double lowMax = 0;
-    for (const ConditionOutcome* c : {ru, rs})
-      for (const char* j : {"ankle", "knee", "hip", "wrist"}) lowMax = std::max(lowMax, jointWork(*c, j));
-    const double active = std::min({jointWork(*ru, "shoulder"), jointWork(*ru, "elbow"), jointWork(*rs, "shoulder"), jointWork(*rs, "elbow")});
-    row("Rigid: ankle, knee, hip and wrist do no net work; shoulder and elbow do appreciable work (4.2.1)",
-        "max work of ankle/knee/hip/wrist < 5 % of the smaller shoulder/elbow work (ankle, knee, hip: true by "
-        "construction, they are locked; the wrist is the real test)", fmt(lowMax, 4) + " J vs " + fmt(active, 3) + " J",
-        lowMax < 0.05 * active);
-    const double rsh = jointWork(*rs, "shoulder") / std::max(jointWork(*ru, "shoulder"), 1e-12);
-    const double rel = jointWork(*rs, "elbow") / std::max(jointWork(*ru, "elbow"), 1e-12);
-    const double rtot = jointWork(*rs, "total") / std::max(jointWork(*ru, "total"), 1e-12);
-    row("Rigid: the suit multiplies shoulder work (27x), raises elbow work (3.1x) and total work (4.7x) (Table 4.1, 5.2)",
-        "suited/unsuited: shoulder >= 3, elbow > 1, total >= 2",
-        "shoulder " + fmt(rsh, 1) + "x, elbow " + fmt(rel, 1) + "x, total " + fmt(rtot, 1) + "x", rsh >= 3 && rel > 1 && rtot >= 2);
-    double dq = 0;
-    for (std::size_t k = 0; k < ru->joints.size(); ++k)
-      for (std::size_t f = 0; f < std::min(ru->joints[k].angle_deg.size(), rs->joints[k].angle_deg.size()); ++f)
-        dq = std::max(dq, std::abs(ru->joints[k].angle_deg[f] - rs->joints[k].angle_deg[f]));
-    row("Rigid: suited and unsuited postures are identical (Figure 4.3)",
-        "max angle difference < 0.01 deg (expected by construction: the locks and axial holds leave the arms "
-        "no free degree of freedom; this checks the integration)", fmt(dq, 6) + " deg", dq < 0.01);
-  }
-  if (cu && cs) {
-    const double dk = std::abs(joint(*cs, "knee").finalAngle_deg - joint(*cu, "knee").finalAngle_deg);
-    const double dh = std::abs(joint(*cs, "hip").finalAngle_deg - joint(*cu, "hip").finalAngle_deg);
-    row("Compliant: knee and hip angles differ by less than 2 deg suited vs unsuited (4.2.2)", "final |difference| < 2 deg",
-        "knee " + fmt(dk, 2) + " deg, hip " + fmt(dh, 2) + " deg", dk < 2 && dh < 2);
-    const double plantar = joint(*cu, "ankle").finalAngle_deg - joint(*cs, "ankle").finalAngle_deg;
-    row("Compliant: the suited ankle ends about 12 deg more plantar-flexed than the unsuited (4.2.2)",
-        "suited final ankle angle at least 6 deg below unsuited (+ = dorsiflexion)", fmt(plantar, 2) + " deg more plantar-flexed",
-        plantar >= 6);
-    bool pattern = true;
-    std::string ours;
-    const ConditionOutcome* c2[2] = {cu, cs};
-    const auto& times = cu->result->time_s;
-    std::size_t at = 0;  // the Table 4.2 instant
-    for (std::size_t f = 0; f < times.size(); ++f)
-      if (std::abs(times[f] - 0.805 * times.back()) < std::abs(times[at] - 0.805 * times.back())) at = f;
-    for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow"}) {
-      double peak[2];
-      for (int k = 0; k < 2; ++k) peak[k] = std::abs(joint(*c2[k], j).torque_Nm[at]);
-      const bool suitedLarger = peak[1] > peak[0];
-      const bool expected = std::string(j) != "elbow";
-      pattern = pattern && suitedLarger == expected;
-      ours += std::string(j) + (suitedLarger ? " S" : " U") + "; ";
+  md += "## The suit's own share (right side)\n\nWork the astronaut does on each suit joint, integral (f + c thetadot) "
+        "thetadot dt: its hysteresis part (stored or dissipated by the loop) and its damping part (always dissipated). "
+        "Time series per condition in <condition>/suit_joints.csv; the loops traversed in figures/figure_suit_loops.png.\n\n"
+        "| condition | suit joint | suit angle start -> end (deg) | total (J) | damping part (J) |\n|---|---|---|---:|---:|\n";
+  for (const ConditionOutcome* c : {rs, cs}) {
+    if (!c) continue;
+    const PayloadTaskResult& r = *c->result;
+    for (std::size_t j = 0; j < r.suitJoints.size(); ++j) {
+      if (r.suitJoints[j].rfind("r_", 0) != 0) continue;
+      md += "| " + c->lowerBody + " " + c->suit + " | " + r.suitJoints[j] + " | " + fmt(r.suitAngle_rad.front()[j] * kDegPerRad, 1) +
+            " -> " + fmt(r.suitAngle_rad.back()[j] * kDegPerRad, 1) + " | " + fmt(r.suitJointWork_J.back()[j], 3) + " | " +
+            fmt(dampingWork_J(r, j), 3) + " |\n";
     }
-    row("Compliant: peak torques larger suited at ankle, knee, hip and shoulder, unsuited at the elbow (Table 4.2, 5.2)",
-        "which condition has the larger |torque| per joint at the Table 4.2 instant (S/U)", ours, pattern);
-    const double tu = jointWork(*cu, "total"), ts = jointWork(*cs, "total");
-    row("Compliant: total work lower suited than unsuited (2.01 vs 2.55 J, Table 4.3)", "suited total < unsuited total",
-        fmt(ts, 2) + " vs " + fmt(tu, 2) + " J", ts < tu);
-    const double ankleRatio = jointWork(*cs, "ankle") / std::max(jointWork(*cu, "ankle"), 1e-12);
-    const double ankleShare = jointWork(*cs, "ankle") / std::max(ts, 1e-12);
-    row("Compliant: suited ankle work about 3x unsuited and most of the suited work (85 %) (Table 4.3, 5.3)",
-        "suited/unsuited ankle work >= 2 and ankle share of suited work >= 50 %",
-        fmt(ankleRatio, 2) + "x, share " + fmt(100 * ankleShare, 0) + " %", ankleRatio >= 2 && ankleShare >= 0.5);
-    const double elbowShare = jointWork(*cu, "elbow") / std::max(tu, 1e-12);
-    row("Compliant, unsuited: the elbow does most of the work (60 %) (5.3)", "elbow share of unsuited work >= 50 %",
-        fmt(100 * elbowShare, 0) + " %", elbowShare >= 0.5);
   }
-  if (ru && cu && rs && cs) {
-    bool reduced = true;
-    std::string ours;
-    for (auto pair : {std::make_pair(ru, cu), std::make_pair(rs, cs)}) {
-      const double rigid = jointWork(*pair.first, "shoulder") + jointWork(*pair.first, "elbow");
-      const double compliant = jointWork(*pair.second, "shoulder") + jointWork(*pair.second, "elbow");
-      reduced = reduced && compliant < rigid;
-      ours += pair.first->suit + ": " + fmt(rigid, 2) + " -> " + fmt(compliant, 2) + " J; ";
-    }
-    row("A compliant lower body substantially reduces shoulder and elbow work (5.2)", "shoulder+elbow work compliant < rigid, both suits",
-        ours, reduced);
+  md += "\n";
+  if (rs) {
+    const PayloadTaskResult& r = *rs->result;
+    const std::size_t e = suitIndex(r, "r_elbow");
+    const double sweep = std::abs(r.suitAngle_rad.back()[e] - r.suitAngle_rad.front()[e]);
+    const double T = r.time_s.back() - r.time_s.front();
+    const double c = r.suitDampingTorque_Nm.size() > 1 && std::abs(r.suitAngleRate_radPerS[r.time_s.size() / 2][e]) > 0
+                         ? r.suitDampingTorque_Nm[r.time_s.size() / 2][e] / r.suitAngleRate_radPerS[r.time_s.size() / 2][e]
+                         : 0.0;
+    md += "**The rigid elbow and the thesis's suit damping.** In the rigid case the elbow's motion is fixed by the hand "
+          "path and the segment lengths (the thesis's, from its code), so it is the thesis's motion too: the elbow sweeps " +
+          fmt(sweep * kDegPerRad, 1) + " deg in " + fmt(T, 1) + " s. With c = " + fmt(c, 1) +
+          " N m s/rad the damping alone absorbs " + fmt(dampingWork_J(r, e), 2) + " J (closed form for the sinusoidal "
+          "velocity profile: 1.5 c dtheta^2 / T = " + fmt(1.5 * c * sweep * sweep / T, 2) + " J), more than the thesis's "
+          "4.25 J for the whole suited elbow (Table 4.1), and the elbow's joint work must supply at least what the suit "
+          "dissipates. So the thesis's damping (10 N m s/rad, Appendix E), its rigid sweep and its Table 4.1 cannot all "
+          "be as printed: its elbow would have to sweep at most " +
+          fmt(std::sqrt(4.25 * T / (1.5 * std::max(c, 1e-9))) * kDegPerRad, 0) +
+          " deg for the damping alone to fit in 4.25 J, or the damping was not in its inverse dynamics at full strength. "
+          "emusim keeps the printed damping; its suited rigid elbow work is " +
+          fmt(work(*rs, "elbow"), 2) + " J.\n\n";
   }
-  md += "\n## Self-checks\n\n| condition | payload displacement (m) | max hand error (mm) | max constraint error | "
+
+  md += "## Self-checks\n\n| condition | payload displacement (m) | max hand error (mm) | max constraint error | "
         "max payload residual (N) | replay max angle error (deg) |\n|---|---:|---:|---:|---:|---:|\n";
   for (const ConditionOutcome& c : outcomes)
-    md += "| " + c.lowerBody + " " + c.suit + " | " + fmt(c.payloadDisplacement_m, 6) + " | " + fmt(c.maxHandError_mm, 6) + " | " +
-          fmt(c.maxConstraintError, 12) + " | " + fmt(c.maxPayloadResidual_N, 12) + " | " +
-          (c.replayMaxAngleError_deg < 0 ? std::string("not run") : fmt(c.replayMaxAngleError_deg, 6)) + " |\n";
+    md += "| " + c.lowerBody + " " + c.suit + " | " + fmt(c.payloadDisplacement_m, 6) + " | " + sci(c.maxHandError_mm) + " | " +
+          sci(c.maxConstraintError) + " | " + sci(c.maxPayloadResidual_N) + " | " +
+          (c.replayMaxAngleError_deg < 0 ? std::string("not run") : sci(c.replayMaxAngleError_deg)) + " |\n";
   md += "\n## Discussion: what rests on which estimate\n\n"
         "- **Suited minus unsuited** (every suited number, the premiums, Table 4.2) rests on the placeholder suit loops "
-        "(models/emu/elbow.csv, shoulder.csv, knee.csv [E]; only the elbow has anchors) and on the generated reversal-curve "
-        "family (PowerLaw, p = 2 [E]), the suit damping (10 N m s/rad, thesis [M]) and the thesis's linear ankle fit (0.068 N m/deg [M], "
-        "sign [E]). The thesis's own loops (from NASA / Hamilton Standard data) were not available to us; where a suited "
-        "finding is not reproduced, the first suspect is these loops, whose magnitude and neutral angles set the suit torques.\n"
-        "- **The compliant posture** (ankle plantar-flexion, which joints do the work) rests on the passive joint constants "
-        "(stiffness, bias posture, damping: all [E], models/astronaut/passive_joints.xml). The thesis's constants "
-        "(jointcontrol.h) are not printed; different constants move the compliant posture and hence its work split.\n"
+        "(models/emu/elbow.csv, shoulder.csv, knee.csv [E]; only the elbow has anchors), the generated reversal-curve "
+        "family (PowerLaw, p = 2 [E]), the suit damping (10 N m s/rad, thesis [M]) and the thesis's linear ankle fit "
+        "(0.068 N m/deg [M], sign [E]). The thesis's own loops (from NASA / Hamilton Standard data) were not available.\n"
+        "- **The suit angle mappings** follow the thesis's Appendix E (models/emu/suit.csv says which line): knee and elbow "
+        "meshes are indexed by flexion, the shoulder's by 90 deg - flexion (0 with the arm forward), all starting ascending.\n"
+        "- **The compliant posture** (ankle plantar-flexion, which joints do the work) rests on the passive stiffness and "
+        "damping (all [E], models/astronaut/passive_joints.xml). The lower-body biases are the thesis's initial posture "
+        "(section 3.3.2: it coincides with the zero-g neutral posture); the arm biases are the zero-g neutral body posture [E].\n"
         "- **Unsuited rigid work** rests only on the kinematics (segment lengths from the thesis's code, de Leva inertias, the "
         "1200 kg payload [M] and its box inertia [E]) and the minimum-norm split rule; it is the least estimate-dependent result.\n"
         "- **The split between the two hands and the two feet** is our documented rule (least squares of joint torques), "
         "not the thesis's (its rule is not stated); it is symmetric for this symmetric task.\n"
-        "- **Start-up transient** (compliant lower body): the thesis's initial posture is not an equilibrium of the "
-        "estimated passive joints (and of the suit), so the body starts moving at t = 0 with large accelerations; the "
-        "first frames' joint torques and the maxima of the summary include that transient. `--hold S` lets the body settle "
-        "first, at the price of a posture far from the thesis's.\n"
-        "- **Posture mapping**: the thesis's initial angles are mapped to our coordinates (models/astronaut/initial_posture.xml); "
-        "in the rigid case the shoulder's axial rotation is held to remove the arms' redundancy.\n";
+        "- **The start** is a static equilibrium near the thesis's posture (section above), not the thesis's posture itself, "
+        "wherever the suit's and the arms' passive torques at that posture do not balance.\n";
   return md;
 }
 

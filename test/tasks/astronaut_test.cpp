@@ -37,7 +37,7 @@ TEST_CASE("Suited and unsuited astronauts differ by the suit's mass and joint to
   CHECK(suited->findSuitJoint("r_wrist_flexion") == nullptr);
 }
 
-TEST_CASE("On the astronaut, each suit joint adds exactly -f(theta) of its own loop to its coordinate") {
+TEST_CASE("In the thesis's initial posture every suit joint starts where the thesis's mesh starts") {
   AstronautOptions o;
   const auto unsuited = Astronaut::build(o);
   o.suited = true;
@@ -47,20 +47,32 @@ TEST_CASE("On the astronaut, each suit joint adds exactly -f(theta) of its own l
   unsuited->model().getSystem().realize(un, SimTK::Stage::Dynamics);
   const SimTK::Vector& fs = suited->model().getSystem().getMobilityForces(su, SimTK::Stage::Dynamics);
   const SimTK::Vector& fu = unsuited->model().getSystem().getMobilityForces(un, SimTK::Stage::Dynamics);
-  // Independent path: the loop files through a standalone model, on the ascending branch
-  // (zero speeds, so no damping; zero gravity, so the suit mass adds no mobility force).
+  // The evidence (models/emu/suit.csv header, thesis Appendix E): each mesh's angle in the
+  // initial posture and the sense in which it grows with the coordinate. Knee: initialize_mesh
+  // at 47 deg = the knee's initial angle; elbow: flexion, at the elbow's initial 5 deg; shoulder:
+  // initialize_mesh at 0 deg with the arm forward (flexion 90 deg), growing as the arm comes
+  // down; ankle: at its initial 0 deg. All on the ascending branch (last_direction = UP).
+  // Independent path: the loop files through a standalone model (zero speeds, so no damping;
+  // zero gravity, so the suit mass adds no mobility force).
   const struct {
     const char* coordinate;
     const char* loop;
-  } joints[] = {{"r_elbow_flexion", "elbow"}, {"l_shoulder_flexion", "shoulder"}, {"r_knee_flexion", "knee"},
-                {"l_ankle_flexion", "ankle"}};
+    double meshAngle_deg, sign;
+  } joints[] = {{"r_elbow_flexion", "elbow", 5, 1},      {"l_elbow_flexion", "elbow", 5, 1},
+                {"r_shoulder_flexion", "shoulder", 0, -1}, {"l_shoulder_flexion", "shoulder", 0, -1},
+                {"r_knee_flexion", "knee", 47, 1},       {"l_knee_flexion", "knee", 47, 1},
+                {"r_ankle_flexion", "ankle", 0, 1},      {"l_ankle_flexion", "ankle", 0, 1}};
   for (const auto& j : joints) {
     const PreisachModel m = PreisachModel::fromMajorLoopFile(models("emu/" + std::string(j.loop) + ".csv"));
-    const double q = suited->model().getQ(su, j.coordinate);
-    const PreisachHistory h = m.makeHistory(InitialBranch::Ascending, q);
+    const double theta = j.meshAngle_deg * kRadPerDeg;
+    const PreisachHistory h = m.makeHistory(InitialBranch::Ascending, theta);
     const SimTK::UIndex u = suited->model().getCoordinate(j.coordinate).u;
-    INFO(j.coordinate << " at " << q * kDegPerRad << " deg");
-    CHECK(fs[u] - fu[u] == Approx(-m.torque_Nm(h, q)).margin(1e-12));
+    INFO(j.coordinate);
+    const SuitJointForce* sj = suited->findSuitJoint(j.coordinate);
+    REQUIRE(sj != nullptr);
+    CHECK(sj->getAngle_rad(su) * kDegPerRad == Approx(j.meshAngle_deg).margin(1e-9));
+    CHECK(sj->getHistory(su).rising());
+    CHECK(fs[u] - fu[u] == Approx(-j.sign * m.torque_Nm(h, theta)).margin(1e-12));
   }
   // A coordinate without a suit joint gets nothing extra.
   const SimTK::UIndex wrist = suited->model().getCoordinate("r_wrist_flexion").u;

@@ -25,9 +25,9 @@ struct Run {
 
 // Each condition is simulated once per test process (about a second each).
 const Run& run(LowerBody lower, bool suited, double interval = 0.01, double hold = 0.0,
-              double accuracy = PayloadTaskOptions().integratorAccuracy) {
-  static std::map<std::tuple<int, bool, double, double, double>, Run> cache;
-  auto key = std::make_tuple(static_cast<int>(lower), suited, interval, hold, accuracy);
+              double accuracy = PayloadTaskOptions().integratorAccuracy, bool equilibriumStart = true) {
+  static std::map<std::tuple<int, bool, double, double, double, bool>, Run> cache;
+  auto key = std::make_tuple(static_cast<int>(lower), suited, interval, hold, accuracy, equilibriumStart);
   auto it = cache.find(key);
   if (it == cache.end()) {
     PayloadTaskOptions o;
@@ -36,6 +36,7 @@ const Run& run(LowerBody lower, bool suited, double interval = 0.01, double hold
     o.recordInterval_s = interval;
     o.hold_s = hold;
     o.integratorAccuracy = accuracy;
+    o.equilibriumStart = equilibriumStart;
     Run r;
     r.task = std::make_unique<PayloadTranslationTask>(o);
     r.result = r.task->run();
@@ -102,35 +103,33 @@ TEST_CASE("Rigid lower body: suited and unsuited postures are identical") {
 }
 
 TEST_CASE("Inverse-dynamics round trip: forward dynamics driven by the torques reproduces the motion") {
-  // Compliant runs hold the payload still for 2 s first: started from the thesis's posture, the
-  // passive body is released out of equilibrium and its start-up transient is faster than the
-  // 10 ms frames can resolve, which no replay of sampled torques can follow (checks.csv of the
-  // study reports that case: about 0.1 deg for compliant suited).
+  // The default start: compliant conditions from their static equilibrium, so no start-up
+  // transient that 10 ms frames could not resolve (the next test covers the thesis's start).
   for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
     for (bool suited : {false, true}) {
-      const Run& r = run(lower, suited, 0.01, lower == LowerBody::Compliant ? 2.0 : 0.0);
+      const Run& r = run(lower, suited);
       const auto q = r.task->replayWithJointTorques(r.result);
       double worst = 0;
       for (std::size_t f = 0; f < q.size(); ++f)
         for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.result.q_rad[f][i]));
       INFO(r.result.condition << ": max angle error " << worst << " rad");
       // Torques are cubic between 10 ms frames and integrated open loop (accuracy 1e-6) over
-      // 10 s, with the passive law acting on the replayed state: observed 2e-7..9e-5 rad;
+      // 10 s, with the passive law acting on the replayed state: observed 2e-7..1.1e-5 rad;
       // 1e-4 rad = 0.006 deg.
       CHECK(worst < 1e-4);
     }
 }
 
 TEST_CASE("From the thesis's start, the round-trip error is the frames' discretization") {
-  // Without the hold, the compliant start-up transient limits the round trip (0.12 deg
-  // suited at 10 ms). If that error is the torque sampling between frames, and not a flaw of
-  // the inverse dynamics, it must fall with the interval: cubic torque interpolation gives up
-  // to 8x per halving; observed 4.9x and 5.4x. At least 3x is required.
+  // Started in the thesis's posture as it is (equilibriumStart = false), the compliant start-up
+  // transient limits the round trip. If that error is the torque sampling between frames, and
+  // not a flaw of the inverse dynamics, it must fall with the interval: cubic torque
+  // interpolation gives up to 8x per halving. At least 3x is required.
   for (bool suited : {false, true}) {
     double error[2] = {0, 0};
     const double intervals[2] = {0.01, 0.005};
     for (int k = 0; k < 2; ++k) {
-      const Run& r = run(LowerBody::Compliant, suited, intervals[k]);
+      const Run& r = run(LowerBody::Compliant, suited, intervals[k], 0.0, PayloadTaskOptions().integratorAccuracy, false);
       const auto q = r.task->replayWithJointTorques(r.result);
       for (std::size_t f = 0; f < q.size(); ++f)
         for (std::size_t i = 0; i < q[f].size(); ++i) error[k] = std::max(error[k], std::abs(q[f][i] - r.result.q_rad[f][i]));

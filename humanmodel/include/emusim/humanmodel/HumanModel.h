@@ -18,6 +18,7 @@
 
 #include <Simbody.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -53,6 +54,9 @@ struct AstronautOptions {
   SimTK::Vec3 gravity_G{0, 0, 0};
   bool mergeRevoluteTriples = true;  // see HumanModelOptions
   std::string modelsDir;       // empty: findModelsDir()
+  // Applied to the parameters read from passive_joints.xml before the model is built (e.g. a
+  // sensitivity study's scaled stiffness); empty = as read.
+  std::function<void(std::vector<PassiveJointParameters>&)> editPassiveJoints;
 };
 
 class HumanModel {

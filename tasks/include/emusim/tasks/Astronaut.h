@@ -4,6 +4,7 @@
 // entry of models/emu/suit.csv). Everything else - segments, passive joints, constraints,
 // gravity - comes from the same AstronautOptions.
 #include "emusim/humanmodel/HumanModel.h"
+#include "emusim/tasks/ModelScaling.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/suitmodel/SuitJointForce.h"
 
@@ -15,9 +16,11 @@ namespace emusim {
 
 class Astronaut {
 public:
-  // options.suited selects the condition. suitFile: empty = models/emu/suit.csv. Throws
-  // emusim::Error if the suit names a coordinate the model does not have.
-  static std::unique_ptr<Astronaut> build(const AstronautOptions& options, const std::string& suitFile = "");
+  // options.suited selects the condition. suitFile: empty = models/emu/suit.csv. scaling
+  // changes the estimated parameters (default: none). Throws emusim::Error if the suit names a
+  // coordinate the model does not have, or on a bad scaling.
+  static std::unique_ptr<Astronaut> build(const AstronautOptions& options, const std::string& suitFile = "",
+                                          const ModelScaling& scaling = {});
 
   HumanModel& model() { return *model_; }
   const HumanModel& model() const { return *model_; }

@@ -1,5 +1,6 @@
 #pragma once
 // Options of the payload translation task (thesis section 3.3.2: the Spartan payload).
+#include "emusim/tasks/ModelScaling.h"
 #include "emusim/tasks/PayloadPath.h"
 
 #include <string>
@@ -42,6 +43,7 @@ struct PayloadTaskOptions {
   bool equilibriumStart = true;
   std::string postureFile;                        // empty: models/astronaut/initial_posture.xml
   std::string suitFile;                           // empty: models/emu/suit.csv
+  ModelScaling scaling;                           // estimated parameters as in the files by default
 
   // Options from a task definition file (models/tasks/spartan_payload.csv): CSV
   // `parameter,value,unit,source` with payload_mass (kg), payload_size_x/y/z (m),

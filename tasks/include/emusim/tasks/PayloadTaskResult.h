@@ -39,6 +39,8 @@ struct PayloadTaskResult {
   std::vector<std::string> stickPointNames;
   std::vector<std::vector<double>> stickPoints_m;
   int integratorSteps = 0;
+  int equilibriumIterations = 0;               // Newton iterations of the equilibrium start (0: none)
+  double sceneWall_s = 0;                      // building, assembling and settling the scene
   double simulationWall_s = 0, inverseDynamicsWall_s = 0;
 };
 

@@ -80,6 +80,7 @@ private:
   SimTK::State initial_;
   std::vector<double> startShift_rad_;
   StaticEquilibriumReport equilibrium_;
+  double sceneWall_s_ = 0;
 };
 
 }  // namespace emusim

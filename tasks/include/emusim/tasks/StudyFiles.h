@@ -4,6 +4,7 @@
 // the per-joint summary rows. Every file is written whole or not at all.
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/PayloadTaskResult.h"
+#include "emusim/suitmodel/SuitJoint.h"
 
 #include <string>
 #include <vector>
@@ -32,8 +33,21 @@ std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& result, const
                                           const std::string& suit);
 
 // Writes folder/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv
-// (the folder must exist).
+// and, suited, suit_joints.csv (the folder must exist).
 void writeConditionFiles(const PayloadTaskResult& result, const std::string& folder);
+
+// suit_joints.csv text: time_s, then per suit joint <j>_suit_angle_deg, <j>_hysteresis_torque_Nm,
+// <j>_damping_torque_Nm, <j>_passive_torque_Nm, <j>_suit_power_W, <j>_suit_work_J (see the
+// file's comment lines). Empty for an unsuited result.
+std::string suitJointsCsv(const PayloadTaskResult& result);
+
+// suit_major_loops.csv text: suit_joint,angle_deg,torque_increasing_Nm,torque_decreasing_Nm, each
+// suit joint's major loop (torque scale included) at `samples` suit angles over its range.
+std::string suitMajorLoopsCsv(const std::vector<SuitJoint>& joints, int samples = 121);
+
+// Throws emusim::Error naming the condition, joint and quantity of the first non-finite value in
+// the summary rows (a study must not write inf or nan where a result belongs).
+void requireFiniteSummary(const std::vector<JointSummary>& rows);
 
 // summary.csv text: lower_body,suit,joint,work_J,positive_work_J,negative_work_J,
 // max_torque_Nm,min_torque_Nm,final_angle_deg

@@ -1,0 +1,35 @@
+#pragma once
+// Multiplicative changes of the estimated model parameters, for sensitivity studies. The
+// default (all 1) leaves the model exactly as the files give it.
+#include "emusim/humanmodel/PassiveJointLaw.h"
+#include "emusim/suitmodel/SuitJoint.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+struct ModelScaling {
+  // Passive stiffness k and damping b (not the stops) of the lower-body coordinates (ankle,
+  // knee, hip, lumbar) and of the arm coordinates (shoulder, elbow, wrist).
+  double lowerBodyPassive = 1.0;
+  double armPassive = 1.0;
+  // Hysteresis-torque amplitude per suit loop, by suit joint name without its side ("shoulder"
+  // scales r_shoulder and l_shoulder); a missing entry is 1.
+  std::map<std::string, double> suitLoopAmplitude;
+  double suitDamping = 1.0;  // c of every suit joint
+
+  // Throws emusim::Error on a non-finite factor, a negative passive or damping factor, or an
+  // amplitude entry that names no suit loop of `knownLoops`.
+  void validate(const std::vector<std::string>& knownLoops) const;
+  void applyTo(std::vector<PassiveJointParameters>& passive) const;
+  void applyTo(SuitJoint& joint) const;
+};
+
+// "r_shoulder" -> "shoulder": the loop name a suit joint is scaled by.
+std::string suitLoopName(const std::string& suitJoint);
+// Whether a coordinate belongs to the lower body (ankle, knee, hip, lumbar).
+bool isLowerBodyCoordinate(const std::string& coordinate);
+
+}  // namespace emusim

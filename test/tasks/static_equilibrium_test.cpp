@@ -1,0 +1,110 @@
+// StaticEquilibrium: a closed-form case (two springs in series closed by a weld) and the
+// Spartan task's equilibrium start (no start-up transient in any condition).
+#include "emusim/Error.h"
+#include "emusim/tasks/PayloadTaskRunner.h"
+#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/StaticEquilibrium.h"
+#include "emusim/tasks/StudyReport.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace emusim;
+using Catch::Matchers::Contains;
+
+TEST_CASE("Static equilibrium of two springs in series under an angle constraint matches the closed form") {
+  // Two coaxial pins, ground -> A -> B, springs tau_i = -k_i (theta_i - b_i); a constant-angle
+  // constraint between ground's x axis and B's x axis keeps theta_1 + theta_2 = Theta. Equilibrium:
+  // the same torque through both springs, k1 (theta_1 - b1) = k2 (theta_2 - b2), hence
+  // theta_1 = (k2 (Theta - b2) + k1 b1) / (k1 + k2), and the constraint carries that torque.
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.5, 0, 0), SimTK::UnitInertia(1.0)));
+  SimTK::MobilizedBody::Pin a(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::MobilizedBody::Pin b(a, SimTK::Transform(SimTK::Vec3(1, 0, 0)), body, SimTK::Transform());
+  const double k1 = 3.0, k2 = 7.0, b1 = 0.2, b2 = -0.4, theta1 = 0.5, theta2 = 0.3, Theta = theta1 + theta2;
+  SimTK::Force::MobilityLinearSpring(forces, a, SimTK::MobilizerUIndex(0), k1, b1);
+  SimTK::Force::MobilityLinearSpring(forces, b, SimTK::MobilizerUIndex(0), k2, b2);
+  SimTK::Constraint::ConstantAngle(matter.updGround(), SimTK::UnitVec3(1, 0, 0), b, SimTK::UnitVec3(1, 0, 0), Theta);
+  system.realizeTopology();
+  SimTK::State s = system.getDefaultState();
+  a.setOneQ(s, 0, theta1);
+  b.setOneQ(s, 0, theta2);
+  const StaticEquilibriumReport rep = solveStaticEquilibrium(system, s, {a.getFirstQIndex(s), b.getFirstQIndex(s)},
+                                                             {a.getFirstUIndex(s), b.getFirstUIndex(s)});
+  const double expected1 = (k2 * (Theta - b2) + k1 * b1) / (k1 + k2);
+  CHECK(rep.iterations >= 1);
+  CHECK(rep.maxForceResidual_Nm <= 1e-9);
+  // Newton's tolerances (1e-9 N m on a stiffness of ~10 N m/rad) bound the angle error to ~1e-10.
+  CHECK(a.getOneQ(s, 0) == Approx(expected1).margin(1e-9));
+  CHECK(b.getOneQ(s, 0) == Approx(Theta - expected1).margin(1e-9));
+  // At rest in equilibrium nothing accelerates.
+  system.realize(s, SimTK::Stage::Acceleration);
+  CHECK(std::abs(s.getUDot()[0]) < 1e-8);
+  CHECK(std::abs(s.getUDot()[1]) < 1e-8);
+}
+
+TEST_CASE("Static equilibrium rejects a system with velocity constraints and reports non-convergence") {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.5, 0, 0), SimTK::UnitInertia(1.0)));
+  SimTK::MobilizedBody::Pin a(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::MobilizedBody::Pin b(a, SimTK::Transform(SimTK::Vec3(1, 0, 0)), body, SimTK::Transform());
+  SimTK::Constraint::ConstantSpeed(b, SimTK::MobilizerUIndex(0), 0.0);
+  SimTK::Force::MobilityLinearSpring(forces, a, SimTK::MobilizerUIndex(0), 1.0, 0.3);
+  system.realizeTopology();
+  SimTK::State s = system.getDefaultState();
+  CHECK_THROWS_WITH(solveStaticEquilibrium(system, s, {a.getFirstQIndex(s)}, {a.getFirstUIndex(s)}),
+                    Contains("only holonomic constraints"));
+  // A constant torque with no spring has no equilibrium: a clear error, not a hang.
+  SimTK::MultibodySystem free;
+  SimTK::SimbodyMatterSubsystem m2(free);
+  SimTK::GeneralForceSubsystem f2(free);
+  SimTK::MobilizedBody::Pin c(m2.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::Force::MobilityConstantForce(f2, c, SimTK::MobilizerUIndex(0), 1.0);
+  free.realizeTopology();
+  SimTK::State s2 = free.getDefaultState();
+  CHECK_THROWS_WITH(solveStaticEquilibrium(free, s2, {c.getFirstQIndex(s2)}, {c.getFirstUIndex(s2)}),
+                    Contains("no convergence"));
+}
+
+TEST_CASE("Every Spartan condition starts at rest in equilibrium: no start-up transient") {
+  PayloadTaskOptions base;
+  std::vector<PayloadTaskOptions> options;
+  for (const std::string& c : studyConditions()) options.push_back(conditionOptions(base, c));
+  for (const char* c : {"compliant_unsuited", "compliant_suited"}) {  // the thesis's posture as it is
+    options.push_back(conditionOptions(base, c));
+    options.back().equilibriumStart = false;
+  }
+  const std::vector<PayloadRun> runs = runPayloadTasks(options, 2);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const PayloadTaskResult& r = runs[k].result;
+    const ConditionOutcome c = makeConditionOutcome(r, options[k].lowerBody == LowerBody::Rigid ? "rigid" : "compliant",
+                                                    options[k].suited ? "suited" : "unsuited");
+    const StartUpCheck su = checkStartUp(c);
+    INFO(r.condition << (options[k].equilibriumStart ? "" : " from the thesis's posture") << ": early/late "
+                     << su.maxTorqueEarly_Nm << "/" << su.maxTorqueLate_Nm << " N m, worst " << su.worstCoordinate << " "
+                     << su.worstRatio << ", udot(0) " << su.maxAbsUDotAtStart << ", work " << su.workEarly_J << " of "
+                     << su.workTotal_J << " J");
+    if (options[k].equilibriumStart) {
+      // The rule: the largest torque of the first 0.5 s within 10 % of the largest later,
+      // overall and for every coordinate above 0.05 N m.
+      CHECK(su.maxTorqueEarly_Nm <= 1.1 * su.maxTorqueLate_Nm);
+      CHECK(su.worstRatio <= 1.1);
+      // At rest in equilibrium, with the path's acceleration zero at t = 0: the Newton tolerance
+      // (1e-9 N m) over the lightest segment's inertia (~1e-3 kg m^2) bounds udot(0) by ~1e-6;
+      // observed 1e-11 and below.
+      CHECK(su.maxAbsUDotAtStart < 1e-6);
+      // Task work, not stored energy released: the first 0.5 s (5 % of the task, where the path
+      // speed is below 2.5 % of its peak) carry under 2 % of the work; observed 0.2 % or less.
+      CHECK(su.workEarly_J < 0.02 * su.workTotal_J);
+      if (options[k].lowerBody == LowerBody::Compliant) CHECK(r.equilibriumIterations > 0);
+    } else {
+      // The thesis's posture is not an equilibrium: the same rules fail (the test can tell).
+      CHECK(su.maxTorqueEarly_Nm > 1.1 * su.maxTorqueLate_Nm);
+      CHECK(su.maxAbsUDotAtStart > 1.0);
+    }
+  }
+}
