@@ -25,10 +25,38 @@ done
 # (its accuracy is asserted in tasks_tests; here only that it is small: under 1 deg).
 awk -F, 'NR > 1 { if (($3 - 0.25) ^ 2 > 1e-18 || $4 > 1 || $7 < 0 || $7 > 1) { print "FAIL: checks " $0; bad = 1 } }
          END { exit bad }' "$dir/study/checks.csv" || failures=$((failures + 1))
-for t in "Table 4.1" "Table 4.2" "Table 4.3" "Qualitative findings"; do grep -q "$t" "$dir/study/report.md" || fail "report lacks $t"; done
+for t in "Table 4.1" "Table 4.2" "Table 4.3" "Qualitative findings" "Start: equilibrium" "The suit's own share" \
+         "The rigid elbow and the thesis's suit damping" "as printed"; do
+  grep -q "$t" "$dir/study/report.md" || fail "report lacks $t"
+done
+for c in rigid_suited compliant_suited; do
+  head -5 "$dir/study/$c/suit_joints.csv" | grep -q "^time_s,r_shoulder_suit_angle_deg," || fail "$c/suit_joints.csv header"
+done
+[[ ! -e "$dir/study/rigid_unsuited/suit_joints.csv" ]] || fail "an unsuited condition has suit_joints.csv"
+[[ "$(head -1 "$dir/study/suit_major_loops.csv")" == "suit_joint,angle_deg,torque_increasing_Nm,torque_decreasing_Nm" ]] ||
+  fail "suit_major_loops.csv header"
+# The equilibrium start, as checks.csv reports it: the largest torque of the first 0.5 s within
+# 10 % of the largest later, and joint accelerations at t = 0 below 1e-6 rad/s^2.
+awk -F, 'NR > 1 { if ($8 > 1.1 * $9 || $12 > 1e-6) { print "FAIL: start " $0; bad = 1 } } END { exit bad }' \
+  "$dir/study/checks.csv" || failures=$((failures + 1))
+# The report's totals are the sums of the joints it says (Table 4.1: shoulder + elbow; 4.3: the
+# six joints), to the report's two decimals.
+python3 - "$dir/study" <<'PY' || fail "report totals"
+import csv, sys
+d = sys.argv[1]
+work = {(r["lower_body"], r["suit"], r["joint"]): float(r["work_J"]) for r in csv.DictReader(open(d + "/summary.csv"))}
+joints = {"rigid": ("shoulder", "elbow"), "compliant": ("ankle", "knee", "hip", "shoulder", "elbow", "wrist")}
+rows = [l for l in open(d + "/report.md") if l.startswith("| total |")]
+assert len(rows) == 2, rows
+for lower, row in zip(("rigid", "compliant"), rows):
+    cells = [c.strip() for c in row.strip().strip("|").split("|")]
+    for suit, cell in (("unsuited", cells[5]), ("suited", cells[6])):
+        expected = sum(work[(lower, suit, j)] for j in joints[lower])
+        assert abs(float(cell) - expected) <= 0.005 + 1e-9, (lower, suit, cell, expected)
+PY
 for f in figure_4_3_rigid_stick_figures figure_4_4_rigid_joint_angles figure_4_5_rigid_joint_torques \
          figure_4_6_rigid_cumulative_work figure_4_7_compliant_stick_figures figure_4_8_compliant_joint_angles \
-         figure_4_9_compliant_joint_torques figure_4_10_compliant_cumulative_work; do
+         figure_4_9_compliant_joint_torques figure_4_10_compliant_cumulative_work figure_suit_loops; do
   [[ "$(head -c 4 "$dir/study/figures/$f.png" 2>/dev/null | tail -c 3)" == "PNG" ]] || fail "$f.png"
 done
 
@@ -55,5 +83,25 @@ expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir
 "$example" --output "$dir/it's a dir" --conditions rigid_unsuited > /dev/null 2> "$dir/stderr" || fail "quoted path: $(cat "$dir/stderr")"
 [[ "$(head -c 4 "$dir/it's a dir/figures/figure_4_3_rigid_stick_figures.png" 2>/dev/null | tail -c 3)" == "PNG" ]] || fail "quoted path: no figure"
 "$example" --help | grep -q "usage: spartan_payload" || fail "--help"
+# Rerunning into the same folder with fewer conditions replaces the study whole: no stale
+# condition folders, no temporary folders left beside it.
+"$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null || fail "rerun"
+[[ "$(ls "$dir/study" | grep -c _suited)" -eq 0 && -d "$dir/study/rigid_unsuited" ]] || fail "rerun left stale folders: $(ls "$dir/study")"
+[[ "$(ls -a "$dir" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "temporary folders left: $(ls -a "$dir")"
+# A study that fails in a later condition (a bad suit file breaks only the suited ones) writes
+# nothing and leaves the previous study untouched.
+rm -rf "$dir/models" && cp -r "$(dirname "$0")/../../models" "$dir/models"
+sed -i 's/^r_knee,r_knee_flexion,knee.csv,1,/r_knee,r_knee_flexion,knee.csv,2,/' "$dir/models/emu/suit.csv"
+EMUSIM_MODELS_DIR="$dir/models" "$example" --output "$dir/study" --no-figures > /dev/null 2> "$dir/stderr" && fail "bad suit: exit 0"
+grep -q "^error: .*suit.csv:.*r_knee.*sign must be 1 or -1" "$dir/stderr" || fail "bad suit: $(cat "$dir/stderr")"
+[[ "$(ls "$dir/study")" == "$(printf 'checks.csv\nreport.md\nrigid_unsuited\nsuit_major_loops.csv\nsummary.csv')" ]] ||
+  fail "a failed study changed the old one: $(ls "$dir/study")"
+# Results that are not finite (a 1e308 kg payload) are an error, not 'inf' in summary.csv.
+rm -rf "$dir/models" && cp -r "$(dirname "$0")/../../models" "$dir/models"
+sed -i 's/^payload_mass,1200,/payload_mass,1e308,/' "$dir/models/tasks/spartan_payload.csv"
+EMUSIM_MODELS_DIR="$dir/models" "$example" --output "$dir/bad" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" &&
+  fail "infinite payload: exit 0"
+grep -q "^error: .*not finite" "$dir/stderr" || fail "infinite payload: $(cat "$dir/stderr")"
+[[ ! -e "$dir/bad" ]] || fail "infinite payload: output written"
 if [[ $failures -ne 0 ]]; then echo "$failures check(s) failed"; exit 1; fi
 echo "spartan_payload example passed"
