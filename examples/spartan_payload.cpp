@@ -52,8 +52,9 @@ const char* kUsage =
     "  --thesis-start     start the compliant body in the thesis's posture as it is, not in the static\n"
     "                     equilibrium next to it (shows the start-up transient)\n"
     "  --sensitivity      also rerun the four conditions with every estimated parameter group at -/+30 %\n"
-    "                     (and the ankle suit sign flipped): DIR/sensitivity.csv, sensitivity_findings.csv\n"
-    "                     and a robustness mark per finding in report.md (needs all four conditions)\n"
+    "                     (and the ankle suit sign flipped; plus diagnostic variants: the thesis's start,\n"
+    "                     suit loops off): DIR/sensitivity.csv, sensitivity_findings.csv and a robustness\n"
+    "                     mark per finding in report.md (needs all four conditions)\n"
     "  --replay           also run the forward-dynamics round trip of the inverse-dynamics torques\n"
     "                     (replay_max_angle_error_deg in checks.csv; -1 when not run)\n"
     "  --no-figures       do not call the plotting script\n";
@@ -260,7 +261,8 @@ int run(int argc, char** argv) {
   emusim::writeFileAtomically(out + "/report.md",
                               emusim::studyReportMarkdown(outcomes, emusim::modelFile("tasks/spartan_thesis_work.csv"),
                                                           emusim::modelFile("tasks/spartan_thesis_torque_differential.csv"),
-                                                          setup.str(), sens.get()));
+                                                          setup.str(), sens.get(),
+                                                          emusim::modelFile("tasks/spartan_thesis_torque_ranges.csv")));
   double figures_s = 0;
   std::string figureError;
   if (figures) {

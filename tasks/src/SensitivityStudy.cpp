@@ -59,6 +59,15 @@ std::vector<SensitivityVariant> standardSensitivityVariants(double fraction) {
     }
   v.push_back({"ankle suit torque sign", "flipped (code as printed)",
                [](PayloadTaskOptions& o) { o.scaling.suitLoopAmplitude["ankle"] = -1.0; }, false});
+  v.push_back({"diagnostic: start", "the thesis's posture as it is", [](PayloadTaskOptions& o) { o.equilibriumStart = false; },
+               true, true});
+  v.push_back({"diagnostic: knee suit loop", "off", [](PayloadTaskOptions& o) { o.scaling.suitLoopAmplitude["knee"] = 0.0; },
+               false, true});
+  v.push_back({"diagnostic: every suit loop", "off (mass and damping only)",
+               [](PayloadTaskOptions& o) {
+                 for (const char* loop : {"shoulder", "elbow", "knee", "ankle"}) o.scaling.suitLoopAmplitude[loop] = 0.0;
+               },
+               false, true});
   return v;
 }
 
@@ -131,7 +140,7 @@ Robustness findingRobustness(const SensitivitySummary& summary, int finding, std
   if (base < 0) throw Error("sensitivity: finding " + std::to_string(finding) + " was not evaluated");
   std::string list;
   for (std::size_t k = 1; k < summary.runs.size(); ++k)
-    if (verdict(summary.runs[k]) != base)
+    if (!summary.runs[k].variant.diagnostic && verdict(summary.runs[k]) != base)
       list += (list.empty() ? "" : "; ") + summary.runs[k].variant.group + " " + summary.runs[k].variant.change;
   if (flips) *flips = list;
   if (!base) return Robustness::NotReproduced;
@@ -188,6 +197,7 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
   for (std::size_t k = 0; k < base.findings.size(); ++k) md += "---|";
   md += "---|\n";
   for (const SensitivityRun& r : s.runs) {
+    if (r.variant.diagnostic) continue;
     md += "| " + r.variant.group + " | " + r.variant.change + " |";
     for (const Finding& f : r.findings) md += f.holds ? " Y |" : " n |";
     double worst = 0;
@@ -204,6 +214,31 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
     }
     std::snprintf(b, sizeof b, " %+.0f %% (%s) |\n", 100 * worst, which.empty() ? "-" : which.c_str());
     md += r.variant.change == "baseline" ? std::string(" - |\n") : std::string(b);
+  }
+  md += "\n";
+  // Diagnostic variants: what a finding that is not reproduced hinges on.
+  md += "Diagnostic variants (not part of the robustness marks): which findings hold, and the figures the "
+        "differing findings rest on.\n\n| variant | findings that hold | knee, hip, ankle final difference suited - "
+        "unsuited (deg) | compliant totals unsuited, suited (J) | unsuited elbow work (J), share | suited ankle work (J), "
+        "x unsuited |\n|---|---|---|---|---|---|\n";
+  for (const SensitivityRun& r : s.runs) {
+    if (!r.variant.diagnostic && r.variant.change != "baseline") continue;
+    std::string holds;
+    for (const Finding& f : r.findings)
+      if (f.holds) holds += (holds.empty() ? "" : ", ") + std::to_string(f.number);
+    auto fig = [&](const std::string& name) {
+      for (const auto& [n, v] : r.headline)
+        if (n == name) return v;
+      return std::nan("");
+    };
+    const double tu = fig("compliant_unsuited total (Table 4.3) work_J"), ts = fig("compliant_suited total (Table 4.3) work_J");
+    const double eu = fig("compliant_unsuited elbow work_J"), au = fig("compliant_unsuited ankle work_J"),
+                 as = fig("compliant_suited ankle work_J");
+    std::snprintf(b, sizeof b, "| %s %s | %s | %+.1f, %+.1f, %+.1f | %.2f, %.2f | %.2f, %.0f %% | %.2f, %.2fx |\n",
+                  r.variant.group.c_str(), r.variant.change.c_str(), holds.c_str(),
+                  fig("compliant final knee angle suited - unsuited deg"), fig("compliant final hip angle suited - unsuited deg"),
+                  fig("compliant final ankle angle suited - unsuited deg"), tu, ts, eu, 100 * eu / tu, as, as / au);
+    md += b;
   }
   md += "\n";
   return md;

@@ -220,7 +220,7 @@ std::string checksCsv(const std::vector<ConditionOutcome>& outcomes) {
 
 std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, const std::string& thesisWorkCsv,
                                 const std::string& thesisDifferentialCsv, const std::string& setupText,
-                                const SensitivitySummary* sensitivity) {
+                                const SensitivitySummary* sensitivity, const std::string& thesisTorqueRangeCsv) {
   const CsvTable thesisWork = CsvTable::readFile(thesisWorkCsv);
   const CsvTable diff = CsvTable::readFile(thesisDifferentialCsv);
   std::string md = "# Spartan payload study: emusim against the thesis\n\n" + setupText + "\n";
@@ -266,6 +266,26 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
     md += "The work formula: eq. 4.2 is printed signed, W = integral P dt, but only integral |P| dt reproduces the "
           "tables: for the rigid unsuited elbow emusim gets a signed " + fmt(e.signedWork_J, 3) + " J and an unsigned " +
           fmt(e.work_J, 3) + " J, against the thesis's 1.37 J. emusim uses |P| throughout.\n\n";
+  }
+
+  const ConditionOutcome* rsu = find(outcomes, "rigid", "suited");
+  if (!thesisTorqueRangeCsv.empty() && ru && rsu) {
+    const CsvTable ranges = CsvTable::readFile(thesisTorqueRangeCsv);
+    const auto rj = ranges.textColumn("joint"), rc = ranges.textColumn("suit");
+    const auto lo = ranges.column("min_torque_Nm"), hi = ranges.column("max_torque_Nm");
+    md += "## Rigid lower body: torque ranges (thesis section 4.2.1)\n\nemusim's torques are on its flexion "
+          "coordinates; for the shoulder the thesis's coordinate has the opposite sense (models/emu/suit.csv), so its "
+          "range is also given negated.\n\n| joint | condition | thesis (N m) | emusim (N m) | emusim in the thesis's "
+          "sense (N m) |\n|---|---|---|---|---|\n";
+    for (std::size_t r = 0; r < ranges.rowCount(); ++r) {
+      const JointSummary& j = joint(rc[r] == "suited" ? *rsu : *ru, rj[r]);
+      const bool flip = rj[r] == "shoulder";
+      md += "| " + rj[r] + " | " + rc[r] + " | " + fmt(lo[r]) + " to " + fmt(hi[r]) + " | " + fmt(j.minTorque_Nm) + " to " +
+            fmt(j.maxTorque_Nm) + " | " +
+            (flip ? fmt(-j.maxTorque_Nm) + " to " + fmt(-j.minTorque_Nm) : fmt(j.minTorque_Nm) + " to " + fmt(j.maxTorque_Nm)) +
+            " |\n";
+    }
+    md += "\n";
   }
 
   // Table 4.2.

@@ -27,8 +27,13 @@ struct SensitivityVariant {
   // false: the variant changes only the suit, so the unsuited conditions are the baseline's
   // (reused, not rerun).
   bool affectsUnsuited = true;
+  // A diagnostic variant (e.g. a suit loop switched off) explains a finding; it is not a
+  // +/- change of an estimate and takes no part in the robustness marks.
+  bool diagnostic = false;
 };
-// Baseline first, then for each group its -fraction and +fraction variants, then the ankle sign.
+// Baseline first, then for each group its -fraction and +fraction variants, then the ankle sign;
+// then the diagnostic variants: the thesis's posture as the start (no equilibrium), the knee suit
+// loop off, every suit loop off (suit mass and damping only).
 std::vector<SensitivityVariant> standardSensitivityVariants(double fraction = 0.3);
 
 // Named headline figures of a study: per condition and reported joint the work (J), per

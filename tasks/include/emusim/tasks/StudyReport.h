@@ -60,11 +60,13 @@ StartUpCheck checkStartUp(const ConditionOutcome& outcome, double window_s = 0.5
 
 struct SensitivitySummary;  // SensitivityStudy.h
 
-// thesisWorkCsv, thesisDifferentialCsv: models/tasks/spartan_thesis_*.csv. sensitivity may be
-// null (the robustness column then says "not run").
+// thesisWorkCsv, thesisDifferentialCsv, thesisTorqueRangeCsv: models/tasks/spartan_thesis_*.csv
+// (the last may be empty: no torque-range table). sensitivity may be null (the robustness column
+// then says "not run").
 std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, const std::string& thesisWorkCsv,
                                 const std::string& thesisDifferentialCsv, const std::string& setupText,
-                                const SensitivitySummary* sensitivity = nullptr);
+                                const SensitivitySummary* sensitivity = nullptr,
+                                const std::string& thesisTorqueRangeCsv = "");
 
 // checks.csv text: lower_body,suit,payload_displacement_m,max_hand_position_error_mm,
 // max_constraint_error,max_payload_residual_N,replay_max_angle_error_deg,
