@@ -370,6 +370,9 @@ def save(fig, out_dir, name):
 
 
 def stick_figure(lower, data, number, out_dir):
+    """Sequential positions side by side in one panel per condition, like the thesis's Figures
+    4.3 and 4.7: each instant is drawn shifted right by a fixed spacing (one axes instead of a
+    grid of small ones: the ticks of a dozen axes cost most of the drawing time)."""
     suits = [s for s in SUITS if s in data]
     # Frames at the thesis's instants; an instant outside a (short) recording is left out.
     frames = {}
@@ -385,46 +388,42 @@ def stick_figure(lower, data, number, out_dir):
                     xs.append(data[s]["stick"][n][0][k])
                     ys.append(data[s]["stick"][n][1][k])
     pad = 0.08
-    xlim = (min(xs) - pad, max(xs) + pad)
-    ylim = (min(ys) - pad, max(ys) + pad)
+    x0, x1 = min(xs) - pad, max(xs) + pad
+    y0, y1 = min(ys) - pad, max(ys) + pad + 0.12  # room for the time labels
+    spacing = (x1 - x0) + 0.1  # metres between the instants' origins
     ncol = len(STICK_TIMES_S)
-    aspect = (xlim[1] - xlim[0]) / (ylim[1] - ylim[0])
-    aspect = min(max(aspect, 0.35), 2.0)
-    panel_h = min(2.6, 14.0 / (ncol * aspect))  # at most ~16 in wide
-    panel_w = panel_h * aspect
-    width, height = 1.0 + ncol * (panel_w + 0.15), 1.7 + len(suits) * (panel_h + 0.2)
-    fig, axes = new_figure(len(suits), ncol, (width, height), sharex=True, sharey=True)
-    # Fixed margins (inches): tight_layout would double the drawing time.
-    fig.subplots_adjust(left=0.85 / width, right=1 - 0.1 / width, bottom=0.75 / height,
-                        top=1 - 0.85 / height, wspace=0.08, hspace=0.12)
-    # Shared axes share their locators: at most 5 ticks a side in every panel (fewer ticks to
-    # make and draw in 6-12 small panels).
-    axes[0][0].xaxis.get_major_locator().set_params(nbins=5)
+    total_w = ncol * spacing
+    scale = min(13.0 / total_w, 2.2 / (y1 - y0))  # inches per metre, at most ~15 in wide
+    width, height = 1.2 + total_w * scale, 1.5 + len(suits) * ((y1 - y0) * scale + 0.35)
+    fig, axes = new_figure(len(suits), 1, (width, height), sharex=True, sharey=True)
+    fig.subplots_adjust(left=0.9 / width, right=1 - 0.2 / width, bottom=0.45 / height,
+                        top=1 - 0.8 / height, hspace=0.35 / ((y1 - y0) * scale))
     axes[0][0].yaxis.get_major_locator().set_params(nbins=4)
     for row, s in enumerate(suits):
+        ax = axes[row][0]
         pts = data[s]["stick"]
         first = frames[s][0][1] if frames[s][0][1] is not None else 0
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlim(x0, x0 + total_w)
+        ax.set_ylim(y0, y1)
+        ax.set_xticks([])
+        label_axes(ax, ylabel=f"{s}\ny (m, superior)", fontsize=10)
         for col, (ts, k) in enumerate(frames[s]):
-            ax = axes[row][col]
-            ax.set_aspect("equal", adjustable="box")
-            ax.set_xlim(*xlim)
-            ax.set_ylim(*ylim)
-            label_axes(ax, title=f"t = {ts:g} s" if row == 0 else "",
-                       xlabel="x (m, anterior)" if row == len(suits) - 1 else "",
-                       ylabel=f"{s}\ny (m, superior)" if col == 0 else "", fontsize=10)
+            dx = col * spacing
+            ax.text(dx + 0.5 * (x0 + x1), y1 - 0.04, f"t = {ts:g} s", ha="center", va="top", fontsize=9)
             if k is None:
-                ax.text(0.5, 0.5, "not recorded", transform=ax.transAxes, ha="center", fontsize=8)
+                ax.text(dx + 0.5 * (x0 + x1), 0.5 * (y0 + y1), "not recorded", ha="center", fontsize=8)
                 continue
             if k != first:  # the starting posture, faint, for reference
-                ax.plot([pts[n][0][first] for n in CHAIN], [pts[n][1][first] for n in CHAIN],
+                ax.plot([pts[n][0][first] + dx for n in CHAIN], [pts[n][1][first] for n in CHAIN],
                         color="0.8", linewidth=1.0, linestyle=STYLE[s]["linestyle"])
-            ax.plot([pts[n][0][k] for n in CHAIN], [pts[n][1][k] for n in CHAIN],
+            ax.plot([pts[n][0][k] + dx for n in CHAIN], [pts[n][1][k] for n in CHAIN],
                     marker="o", markersize=3, **STYLE[s])
-            ax.plot([pts[n][0][k] for n in CHAIN[:1]], [pts[n][1][k] for n in CHAIN[:1]],
-                    marker="^", markersize=6, color="k")  # foot restraint
-            ax.plot([pts[PAYLOAD][0][k]], [pts[PAYLOAD][1][k]], marker="s", markersize=8,
+            ax.plot([pts[CHAIN[0]][0][k] + dx], [pts[CHAIN[0]][1][k]], marker="^", markersize=6,
+                    color="k")  # foot restraint
+            ax.plot([pts[PAYLOAD][0][k] + dx], [pts[PAYLOAD][1][k]], marker="s", markersize=8,
                     markerfacecolor="none", markeredgecolor="k", linestyle="none")
-            ax.plot([pts["r_hand_cm"][0][k], pts[PAYLOAD][0][k]],
+            ax.plot([pts["r_hand_cm"][0][k] + dx, pts[PAYLOAD][0][k] + dx],
                     [pts["r_hand_cm"][1][k], pts[PAYLOAD][1][k]], color="k", linewidth=0.6,
                     linestyle=":")
     title = (f"Figure 4.{number} (emusim): astronaut position during the payload translation task, "
@@ -432,8 +431,8 @@ def stick_figure(lower, data, number, out_dir):
     if len(suits) == 2 and identical_stick(data, frames):
         title += "\n(suited and unsuited positions identical)"
     fig.suptitle(title, fontsize=11)
-    fig.text(0.99, 0.005, "right side, sagittal (x-y) plane; square: payload CM; triangle: ankle",
-             fontsize=7, ha="right", color="0.3")
+    fig.text(0.99, 0.005, "right side, sagittal (x-y) plane, anterior to the right, instants side by side; "
+             "square: payload CM; triangle: ankle", fontsize=7, ha="right", color="0.3")
     footnote(fig)
     return save(fig, out_dir, f"figure_4_{number}_{lower}_stick_figures.png")
 
