@@ -12,21 +12,30 @@
 using namespace emusim;
 using Catch::Matchers::Contains;
 
+namespace {
+// Two coaxial pins in a chain, ground -> a -> b, unit links along x.
+struct TwoPins {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::Body::Rigid body{SimTK::MassProperties(1.0, SimTK::Vec3(0.5, 0, 0), SimTK::UnitInertia(1.0))};
+  SimTK::MobilizedBody::Pin a{matter.Ground(), SimTK::Transform(), body, SimTK::Transform()};
+  SimTK::MobilizedBody::Pin b{a, SimTK::Transform(SimTK::Vec3(1, 0, 0)), body, SimTK::Transform()};
+};
+}  // namespace
+
 TEST_CASE("Static equilibrium of two springs in series under an angle constraint matches the closed form") {
   // Two coaxial pins, ground -> A -> B, springs tau_i = -k_i (theta_i - b_i); a constant-angle
   // constraint between ground's x axis and B's x axis keeps theta_1 + theta_2 = Theta. Equilibrium:
   // the same torque through both springs, k1 (theta_1 - b1) = k2 (theta_2 - b2), hence
   // theta_1 = (k2 (Theta - b2) + k1 b1) / (k1 + k2), and the constraint carries that torque.
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  SimTK::GeneralForceSubsystem forces(system);
-  const SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.5, 0, 0), SimTK::UnitInertia(1.0)));
-  SimTK::MobilizedBody::Pin a(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
-  SimTK::MobilizedBody::Pin b(a, SimTK::Transform(SimTK::Vec3(1, 0, 0)), body, SimTK::Transform());
+  TwoPins m;
+  SimTK::MultibodySystem& system = m.system;
+  SimTK::MobilizedBody::Pin &a = m.a, &b = m.b;
   const double k1 = 3.0, k2 = 7.0, b1 = 0.2, b2 = -0.4, theta1 = 0.5, theta2 = 0.3, Theta = theta1 + theta2;
-  SimTK::Force::MobilityLinearSpring(forces, a, SimTK::MobilizerUIndex(0), k1, b1);
-  SimTK::Force::MobilityLinearSpring(forces, b, SimTK::MobilizerUIndex(0), k2, b2);
-  SimTK::Constraint::ConstantAngle(matter.updGround(), SimTK::UnitVec3(1, 0, 0), b, SimTK::UnitVec3(1, 0, 0), Theta);
+  SimTK::Force::MobilityLinearSpring(m.forces, a, SimTK::MobilizerUIndex(0), k1, b1);
+  SimTK::Force::MobilityLinearSpring(m.forces, b, SimTK::MobilizerUIndex(0), k2, b2);
+  SimTK::Constraint::ConstantAngle(m.matter.updGround(), SimTK::UnitVec3(1, 0, 0), b, SimTK::UnitVec3(1, 0, 0), Theta);
   system.realizeTopology();
   SimTK::State s = system.getDefaultState();
   a.setOneQ(s, 0, theta1);
@@ -46,14 +55,11 @@ TEST_CASE("Static equilibrium of two springs in series under an angle constraint
 }
 
 TEST_CASE("Static equilibrium rejects a system with velocity constraints and reports non-convergence") {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  SimTK::GeneralForceSubsystem forces(system);
-  const SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.5, 0, 0), SimTK::UnitInertia(1.0)));
-  SimTK::MobilizedBody::Pin a(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
-  SimTK::MobilizedBody::Pin b(a, SimTK::Transform(SimTK::Vec3(1, 0, 0)), body, SimTK::Transform());
+  TwoPins m;
+  SimTK::MultibodySystem& system = m.system;
+  SimTK::MobilizedBody::Pin &a = m.a, &b = m.b;
   SimTK::Constraint::ConstantSpeed(b, SimTK::MobilizerUIndex(0), 0.0);
-  SimTK::Force::MobilityLinearSpring(forces, a, SimTK::MobilizerUIndex(0), 1.0, 0.3);
+  SimTK::Force::MobilityLinearSpring(m.forces, a, SimTK::MobilizerUIndex(0), 1.0, 0.3);
   system.realizeTopology();
   SimTK::State s = system.getDefaultState();
   CHECK_THROWS_WITH(solveStaticEquilibrium(system, s, {a.getFirstQIndex(s)}, {a.getFirstUIndex(s)}),
@@ -62,7 +68,7 @@ TEST_CASE("Static equilibrium rejects a system with velocity constraints and rep
   SimTK::MultibodySystem free;
   SimTK::SimbodyMatterSubsystem m2(free);
   SimTK::GeneralForceSubsystem f2(free);
-  SimTK::MobilizedBody::Pin c(m2.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::MobilizedBody::Pin c(m2.Ground(), SimTK::Transform(), m.body, SimTK::Transform());
   SimTK::Force::MobilityConstantForce(f2, c, SimTK::MobilizerUIndex(0), 1.0);
   free.realizeTopology();
   SimTK::State s2 = free.getDefaultState();
