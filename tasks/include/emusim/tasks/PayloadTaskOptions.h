@@ -27,12 +27,9 @@ struct PayloadTaskOptions {
   SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (data-sources.md 5)
   double recordInterval_s = 0.01;                 // states recorded every 10 ms (at most 100000 frames)
   double integratorAccuracy = 1e-6;               // Runge-Kutta-Merson relative accuracy
-  // The astronaut may first hold the payload still for this long (t < 0, not recorded), letting
-  // the free joints settle under passive impedance and the suit. Default 0, as the thesis: the
-  // pull starts from its initial posture at rest. With the estimated passive biases that posture
-  // is not an equilibrium, so a compliant lower body shows a start-up transient (large torques in
-  // the first frames); holding removes it but lets the posture drift far from the thesis's.
-  // At most 60 s.
+  // The astronaut may first hold the payload still for this long (t < 0, not recorded). From the
+  // equilibrium start (below) nothing moves during a hold; with equilibriumStart = false it lets
+  // the body settle dynamically instead. Default 0, as the thesis. At most 60 s.
   double hold_s = 0.0;
   // Start from static equilibrium (default): with a compliant lower body the thesis's posture is
   // only the initial guess of a static solve (StaticEquilibrium.h) of the whole body, payload

@@ -8,7 +8,10 @@
 // 1. Scene: astronaut (suited or not) in the thesis's initial posture; payload box on a Free
 //    mobilizer, its translation prescribed and its orientation held; Constraint::Weld from each
 //    hand CM to a point of the payload's near face; rigid lower body = locked ankles, knees,
-//    hips, lumbar (see LowerBody). Assembled with SimTK::Assembler.
+//    hips, lumbar (see LowerBody). Assembled with SimTK::Assembler. With a compliant lower body
+//    and options.equilibriumStart (default), the scene is then moved to its static equilibrium
+//    with the payload held (StaticEquilibrium.h), each suit joint on the leg that the move from
+//    the thesis's posture implies: the pull starts at rest, with no start-up transient.
 // 2. Kinematic phase: forward simulation (Runge-Kutta-Merson) recording a State every
 //    recordInterval_s. Free joints move under passive impedance and, suited, the suit torques.
 // 3. Inverse dynamics per frame. With r = M udot + c - f_suit - f_gravity (the suit and gravity
