@@ -101,21 +101,52 @@ void runPlotScript(const std::string& script, const std::string& dir) {
                         std::strerror(spawned) + "); use --no-figures to skip them");
   int status = 0;
   if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw emusim::Error("the data files are written, but the plotting script failed; see " + log);
+    throw emusim::Error("the plotting script failed");
 }
 
-// Replaces `dir` by the complete study in `tmp` (same parent folder): an old study there is moved
-// aside first and removed after, so a failure never leaves a mix of old and new conditions.
+// The file that marks a folder as a study this program wrote: only such a folder (or an empty
+// one) is ever replaced, so --output can never delete a user's other files.
+const char* kStudyMarker = ".emusim-study";
+
+// DIR as given, without a trailing slash ("out/" and "out" name the same folder).
+std::filesystem::path studyPath(const std::string& dir) {
+  std::filesystem::path p = std::filesystem::absolute(dir).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  return p;
+}
+
+// Throws unless `dir` is absent, an empty folder or a study folder (it has the marker).
+void checkReplaceable(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st))
+    throw emusim::Error(dir.string() + " exists and is not a folder; choose another --output");
+  if (fs::is_empty(dir, ec) || fs::exists(dir / kStudyMarker)) return;
+  throw emusim::Error(dir.string() + " exists and is not a study folder of spartan_payload (no " + kStudyMarker +
+                      " in it); it is left as it is: choose another --output or remove it");
+}
+
+// Replaces `dir` by the complete study in `tmp` (same parent folder). An old study there is moved
+// aside first and removed after; if the new one cannot be moved in, the old one is put back, so
+// a failure never leaves a mix of old and new conditions nor loses the old study.
 void installStudy(const std::filesystem::path& tmp, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
-  if (fs::exists(dir)) {
+  const bool hadOld = fs::exists(fs::symlink_status(dir, ec));
+  if (hadOld) {
     fs::rename(dir, old, ec);
-    if (ec) throw emusim::Error(dir.string() + ": cannot replace the existing folder (" + ec.message() + "); the new study is in " + tmp.string());
+    if (ec) throw emusim::Error(dir.string() + ": cannot move the existing study aside (" + ec.message() + ")");
   }
   fs::rename(tmp, dir, ec);
-  if (ec) throw emusim::Error(dir.string() + ": cannot move the study into place (" + ec.message() + "); it is in " + tmp.string());
+  if (ec) {
+    std::error_code back;
+    if (hadOld) fs::rename(old, dir, back);
+    throw emusim::Error(dir.string() + ": cannot move the new study into place (" + ec.message() + ")" +
+                        (hadOld && !back ? "; the old study is back in place" : ""));
+  }
   fs::remove_all(old, ec);
 }
 
@@ -169,6 +200,7 @@ int run(int argc, char** argv) {
       throw Usage{"condition '" + c + "' is given twice"};
   }
   if (sensitivity && conditions.size() != emusim::studyConditions().size()) throw Usage{"--sensitivity needs all four conditions"};
+  checkReplaceable(studyPath(dir));  // before the simulations: fail fast
 
   const auto wall0 = std::chrono::steady_clock::now();
   const std::string taskFile = emusim::modelFile("tasks/spartan_payload.csv");
@@ -216,7 +248,8 @@ int run(int argc, char** argv) {
 
   // Everything goes into a temporary folder beside DIR, moved into place when complete.
   namespace fs = std::filesystem;
-  const fs::path target = fs::absolute(dir);
+  const fs::path target = studyPath(dir);
+  checkReplaceable(target);
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
@@ -249,6 +282,8 @@ int run(int argc, char** argv) {
            "squared joint torques, no force left on the payload (drive removed); passive impedance is part of the joint "
            "torque, the suit is a load.\n";
   const std::string out = tmp.string();
+  emusim::writeFileAtomically(out + "/" + kStudyMarker,
+                              "This folder is a study written by spartan_payload; a new run with the same --output replaces it.\n");
   emusim::writeFileAtomically(out + "/summary.csv", emusim::summaryCsv(summary));
   emusim::writeFileAtomically(out + "/checks.csv", emusim::checksCsv(outcomes));
   emusim::writeFileAtomically(
@@ -278,7 +313,9 @@ int run(int argc, char** argv) {
   }
   installStudy(tmp, target);
   cleanup.keep = true;
-  if (!figureError.empty()) throw emusim::Error(figureError + " (the study's data files are in " + dir + ")");
+  if (!figureError.empty())
+    throw emusim::Error(figureError + "; the study's data files are in " + target.string() + ", see " + target.string() +
+                        "/figures.log");
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   std::printf("\n%-10s %-9s %-9s %10s %10s %10s %12s %12s %10s\n", "lower", "suit", "joint", "work_J", "pos_J", "neg_J",

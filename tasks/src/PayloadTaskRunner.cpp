@@ -72,6 +72,8 @@ std::vector<PayloadRun> runPayloadTasks(const std::vector<PayloadTaskOptions>& o
         }
       } catch (const std::exception& e) {
         failures[k] = e.what();
+      } catch (...) {
+        failures[k] = "payload task " + std::to_string(k) + ": unknown failure";
       }
     }
   };

@@ -125,6 +125,8 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadTaskOptions& options
   for (int i = 0; i < 3; ++i)
     if (!(options_.payloadSize_m[i] > 0) || !std::isfinite(options_.payloadSize_m[i]))
       throw Error("payload task: payload box sizes must be > 0 m");
+  if (!(options_.payloadInertiaScale > 0) || !std::isfinite(options_.payloadInertiaScale))
+    throw Error("payload task: the payload inertia scale must be > 0");
   if (!(options_.recordInterval_s > 0) || options_.recordInterval_s > 0.01 + 1e-15)
     throw Error("payload task: the recording interval must be in (0, 0.01] s");
   {
@@ -200,7 +202,9 @@ void PayloadTranslationTask::buildScene() {
   SimTK::SimbodyMatterSubsystem& matter = m.updMatter();
   const SimTK::Vec3 half = options_.payloadSize_m / 2;
   const SimTK::Vec3 p_GP0 = (hand_G[0] + hand_G[1]) / 2 + SimTK::Vec3(half[0], 0, 0);
-  SimTK::Body::Rigid box(SimTK::MassProperties(options_.payloadMass_kg, SimTK::Vec3(0), SimTK::UnitInertia::brick(half)));
+  SimTK::Inertia inertia = options_.payloadMass_kg * SimTK::UnitInertia::brick(half);
+  inertia *= options_.payloadInertiaScale;
+  SimTK::Body::Rigid box(SimTK::MassProperties(options_.payloadMass_kg, SimTK::Vec3(0), inertia));
   SimTK::MobilizedBody::Free payload(matter.updGround(), SimTK::Transform(p_GP0), box, SimTK::Transform());
   SimTK::Motion::Custom(payload, new PathMotion(options_.path));
   payload_ = payload;

@@ -49,7 +49,9 @@ std::vector<SensitivityVariant> standardSensitivityVariants(double fraction) {
       {"knee suit loop amplitude", [](PayloadTaskOptions& o, double f) { o.scaling.suitLoopAmplitude["knee"] = f; }, false},
       {"ankle suit stiffness", [](PayloadTaskOptions& o, double f) { o.scaling.suitLoopAmplitude["ankle"] = f; }, false},
       {"suit damping c", [](PayloadTaskOptions& o, double f) { o.scaling.suitDamping *= f; }, false},
-      {"payload mass and inertia", [](PayloadTaskOptions& o, double f) { o.payloadMass_kg *= f; }, true},
+      {"arm passive biases", [](PayloadTaskOptions& o, double f) { o.scaling.armBias *= f; }, true},
+      {"payload rotational inertia (box size)", [](PayloadTaskOptions& o, double f) { o.payloadInertiaScale *= f; }, true},
+      {"payload mass", [](PayloadTaskOptions& o, double f) { o.payloadMass_kg *= f; }, true},
   };
   for (const Group& g : groups)
     for (double sign : {-1.0, 1.0}) {
@@ -59,6 +61,8 @@ std::vector<SensitivityVariant> standardSensitivityVariants(double fraction) {
     }
   v.push_back({"ankle suit torque sign", "flipped (code as printed)",
                [](PayloadTaskOptions& o) { o.scaling.suitLoopAmplitude["ankle"] = -1.0; }, false});
+  v.push_back({"shoulder suit angle mapping", "flipped (flexion - 90 deg)",
+               [](PayloadTaskOptions& o) { o.scaling.suitAngleMapping["shoulder"] = {1.0, -M_PI / 2}; }, false});
   v.push_back({"diagnostic: start", "the thesis's posture as it is", [](PayloadTaskOptions& o) { o.equilibriumStart = false; },
                true, true});
   v.push_back({"diagnostic: knee suit loop", "off", [](PayloadTaskOptions& o) { o.scaling.suitLoopAmplitude["knee"] = 0.0; },
@@ -121,6 +125,13 @@ SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs,
                                                   o.suited ? "suited" : "unsuited"));
     }
     run.results = results;
+    for (const ConditionOutcome& c : run.outcomes) {
+      try {
+        requireFiniteSummary(c.joints);
+      } catch (const Error& e) {
+        throw Error("sensitivity variant " + variants[v].group + " " + variants[v].change + ": " + e.what());
+      }
+    }
     run.findings = evaluateFindings(run.outcomes);
     run.headline = headlineFigures(run.outcomes);
     summary.runs.push_back(std::move(run));

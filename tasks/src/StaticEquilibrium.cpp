@@ -127,16 +127,27 @@ StaticEquilibriumReport solveStaticEquilibrium(const SimTK::MultibodySystem& sys
     }
     J.block(0, n, n, m) = P.transpose();
     J.block(n, 0, m, n) = P;  // dqErr/dq = P for q = u coordinates
-    const Eigen::VectorXd step = J.fullPivLu().solve(-R);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
+    if (lu.rank() < J.rows())
+      throw Error("static equilibrium: singular Newton matrix (rank " + std::to_string(lu.rank()) + " of " +
+                  std::to_string(J.rows()) + "): redundant constraints, or a free coordinate with no stiffness");
+    const Eigen::VectorXd step = lu.solve(-R);
     // Backtracking on |R|: halve the step until the residual decreases.
     double alpha = 1.0;
     Eigen::VectorXd qNew, lNew, RNew;
-    for (int k = 0; k < 20; ++k, alpha /= 2) {
+    bool decreased = false;
+    for (int k = 0; k < 20 && !decreased; ++k, alpha /= 2) {
       qNew = q + alpha * step.head(n);
       lNew = lambda + alpha * step.tail(m);
       ev.setQ(state, qNew);
       RNew = residual(state, lNew);
-      if (RNew.norm() < R.norm() || converged(RNew)) break;
+      decreased = RNew.norm() < R.norm() || converged(RNew);
+    }
+    if (!decreased) {
+      std::ostringstream msg;
+      msg << "static equilibrium: the Newton step does not reduce the residual (force residual "
+          << R.head(n).lpNorm<Eigen::Infinity>() << " N m after " << report.iterations << " iterations)";
+      throw Error(msg.str());
     }
     q = qNew;
     lambda = lNew;

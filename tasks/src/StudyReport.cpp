@@ -63,6 +63,9 @@ std::size_t suitIndex(const PayloadTaskResult& r, const std::string& name) {
   return static_cast<std::size_t>(it - r.suitJoints.begin());
 }
 
+// The rule for a number the thesis states: ours within a factor of 2 of it (same sign).
+bool withinFactor2(double ours, double thesis) { return ours * thesis > 0 && std::abs(ours) >= std::abs(thesis) / 2 && std::abs(ours) <= 2 * std::abs(thesis); }
+
 }  // namespace
 
 ConditionOutcome makeConditionOutcome(const PayloadTaskResult& r, const std::string& lowerBody, const std::string& suit) {
@@ -143,9 +146,10 @@ std::vector<Finding> evaluateFindings(const std::vector<ConditionOutcome>& outco
     const double rsh = work(*rs, "shoulder") / std::max(work(*ru, "shoulder"), 1e-12);
     const double rel = work(*rs, "elbow") / std::max(work(*ru, "elbow"), 1e-12);
     const double rtot = thesisTotalWork_J(*rs, "4.1") / std::max(thesisTotalWork_J(*ru, "4.1"), 1e-12);
-    add(2, "Rigid: the suit multiplies shoulder work (27x), raises elbow work (3.1x) and total work (5.7x) (Table 4.1, 5.2)",
-        "suited/unsuited: shoulder >= 3, elbow > 1, shoulder+elbow total >= 2",
-        "shoulder " + fmt(rsh, 1) + "x, elbow " + fmt(rel, 1) + "x, total " + fmt(rtot, 1) + "x", rsh >= 3 && rel > 1 && rtot >= 2);
+    add(2, "Rigid: the suit multiplies shoulder work (4.40 / 0.16 = 27.5x), elbow work (3.1x) and total work (5.65x) (Table 4.1, 5.2)",
+        "suited/unsuited of each within a factor of 2 of the thesis's ratio",
+        "shoulder " + fmt(rsh, 1) + "x, elbow " + fmt(rel, 1) + "x, total " + fmt(rtot, 1) + "x",
+        withinFactor2(rsh, 4.40 / 0.16) && withinFactor2(rel, 4.25 / 1.37) && withinFactor2(rtot, 8.65 / 1.53));
     double dq = 0;
     for (std::size_t k = 0; k < ru->joints.size(); ++k)
       for (std::size_t f = 0; f < std::min(ru->joints[k].angle_deg.size(), rs->joints[k].angle_deg.size()); ++f)
@@ -158,12 +162,13 @@ std::vector<Finding> evaluateFindings(const std::vector<ConditionOutcome>& outco
   if (cu && cs) {
     const double dk = std::abs(joint(*cs, "knee").finalAngle_deg - joint(*cu, "knee").finalAngle_deg);
     const double dh = std::abs(joint(*cs, "hip").finalAngle_deg - joint(*cu, "hip").finalAngle_deg);
-    add(4, "Compliant: knee and hip angles differ by less than 2 deg suited vs unsuited (4.2.2)", "final |difference| < 2 deg",
-        "knee " + fmt(dk, 2) + " deg, hip " + fmt(dh, 2) + " deg", dk < 2 && dh < 2);
+    add(4, "Compliant: knee and hip angles differ by less than 2 deg suited vs unsuited (4.2.2)",
+        "final |difference| below twice the thesis's bound: < 4 deg", "knee " + fmt(dk, 2) + " deg, hip " + fmt(dh, 2) + " deg",
+        dk < 4 && dh < 4);
     const double plantar = joint(*cu, "ankle").finalAngle_deg - joint(*cs, "ankle").finalAngle_deg;
     add(5, "Compliant: the suited ankle ends about 12 deg more plantar-flexed than the unsuited (4.2.2)",
-        "suited final ankle angle at least 6 deg below unsuited (+ = dorsiflexion)", fmt(plantar, 2) + " deg more plantar-flexed",
-        plantar >= 6);
+        "suited final ankle angle below unsuited by 12 deg within a factor of 2 (6 to 24 deg; + = dorsiflexion)",
+        fmt(plantar, 2) + " deg more plantar-flexed", withinFactor2(plantar, 12.0));
     const ConditionOutcome* c2[2] = {cu, cs};
     const std::size_t at = frameNear(cu->result->time_s, 0.805 * cu->result->time_s.back());  // the Table 4.2 instant
     bool pattern = true;
@@ -182,12 +187,13 @@ std::vector<Finding> evaluateFindings(const std::vector<ConditionOutcome>& outco
         "suited total < unsuited total (the six joints of Table 4.3)", fmt(ts, 2) + " vs " + fmt(tu, 2) + " J", ts < tu);
     const double ankleRatio = work(*cs, "ankle") / std::max(work(*cu, "ankle"), 1e-12);
     const double ankleShare = work(*cs, "ankle") / std::max(ts, 1e-12);
-    add(8, "Compliant: suited ankle work about 3x unsuited and most of the suited work (85 %) (Table 4.3, 5.3)",
-        "suited/unsuited ankle work >= 2 and ankle share of suited work >= 50 %",
-        fmt(ankleRatio, 2) + "x, share " + fmt(100 * ankleShare, 0) + " %", ankleRatio >= 2 && ankleShare >= 0.5);
+    add(8, "Compliant: suited ankle work about 3x unsuited (1.71 / 0.56 = 3.05x) and most of the suited work (85 %) (Table 4.3, 5.3)",
+        "suited/unsuited ankle work within a factor of 2 of 3.05 and the ankle's share of suited work within a factor of 2 of 85 %",
+        fmt(ankleRatio, 2) + "x, share " + fmt(100 * ankleShare, 0) + " %",
+        withinFactor2(ankleRatio, 1.71 / 0.56) && withinFactor2(ankleShare, 0.85));
     const double elbowShare = work(*cu, "elbow") / std::max(tu, 1e-12);
-    add(9, "Compliant, unsuited: the elbow does most of the work (60 %) (5.3)", "elbow share of unsuited work >= 50 %",
-        fmt(100 * elbowShare, 0) + " %", elbowShare >= 0.5);
+    add(9, "Compliant, unsuited: the elbow does most of the work (60 %) (5.3)",
+        "elbow share of unsuited work within a factor of 2 of 60 %", fmt(100 * elbowShare, 0) + " %", withinFactor2(elbowShare, 0.60));
   }
   if (ru && cu && rs && cs) {
     const double rigidS = thesisTotalWork_J(*rs, "4.1"), compliantS = work(*cs, "shoulder") + work(*cs, "elbow");
@@ -323,7 +329,10 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
         "from Table 4.3.\n\n";
 
   // Findings with their robustness.
-  md += "## Qualitative findings of thesis sections 4.2 and 5.2-5.3\n\n| # | thesis finding | rule applied to emusim's "
+  md += "## Qualitative findings of thesis sections 4.2 and 5.2-5.3\n\nOne rule throughout: a number the thesis states "
+        "is matched when ours is within a factor of 2 of it (the suit loops are placeholders: the band tells a result of "
+        "the same size from a different one), a bound is relaxed to twice its value, a stated direction is matched by "
+        "direction, \"no work\" means under 5 % of the working joints' work.\n\n| # | thesis finding | rule applied to emusim's "
         "numbers | emusim | verdict | robustness (+/-" +
         (sensitivity ? std::to_string(static_cast<int>(std::lround(100 * sensitivity->fraction))) : std::string("30")) +
         " %) |\n|---|---|---|---|---|---|\n";
@@ -395,18 +404,27 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
     const double c = r.suitDampingTorque_Nm.size() > 1 && std::abs(r.suitAngleRate_radPerS[r.time_s.size() / 2][e]) > 0
                          ? r.suitDampingTorque_Nm[r.time_s.size() / 2][e] / r.suitAngleRate_radPerS[r.time_s.size() / 2][e]
                          : 0.0;
+    double thesisElbow = 0;
+    {
+      const auto t = thesisWork.textColumn("table"), j = thesisWork.textColumn("joint");
+      const auto ts = thesisWork.column("suited_work_J");
+      for (std::size_t k = 0; k < thesisWork.rowCount(); ++k)
+        if (t[k] == "4.1" && j[k] == "elbow") thesisElbow = ts[k];
+    }
+    const std::size_t sh = suitIndex(r, "r_shoulder");
     md += "**The rigid elbow and the thesis's suit damping.** In the rigid case the elbow's motion is fixed by the hand "
           "path and the segment lengths (the thesis's, from its code), so it is the thesis's motion too: the elbow sweeps " +
           fmt(sweep * kDegPerRad, 1) + " deg in " + fmt(T, 1) + " s. With c = " + fmt(c, 1) +
-          " N m s/rad the damping alone absorbs " + fmt(dampingWork_J(r, e), 2) + " J (closed form for the sinusoidal "
-          "velocity profile: 1.5 c dtheta^2 / T = " + fmt(1.5 * c * sweep * sweep / T, 2) + " J), more than the thesis's "
-          "4.25 J for the whole suited elbow (Table 4.1), and the elbow's joint work must supply at least what the suit "
-          "dissipates. So the thesis's damping (10 N m s/rad, Appendix E), its rigid sweep and its Table 4.1 cannot all "
-          "be as printed: its elbow would have to sweep at most " +
-          fmt(std::sqrt(4.25 * T / (1.5 * std::max(c, 1e-9))) * kDegPerRad, 0) +
-          " deg for the damping alone to fit in 4.25 J, or the damping was not in its inverse dynamics at full strength. "
-          "emusim keeps the printed damping; its suited rigid elbow work is " +
-          fmt(work(*rs, "elbow"), 2) + " J.\n\n";
+          " N m s/rad (Appendix E) the elbow's suit damping alone absorbs " + fmt(dampingWork_J(r, e), 2) +
+          " J along that motion (a closed form for an angle following the payload's sinusoidal velocity profile, "
+          "1.5 c dtheta^2 / T, gives " + fmt(1.5 * c * sweep * sweep / T, 2) + " J; a constant rate, the least any profile "
+          "can absorb, c dtheta^2 / T = " + fmt(c * sweep * sweep / T, 2) + " J). That is more than the " + fmt(thesisElbow) +
+          " J the thesis prints for the whole suited elbow (Table 4.1). It is no strict contradiction: in the closed "
+          "hands-payload loop the energy the elbow's damper absorbs can come through the shoulder, and over shoulder and "
+          "elbow the thesis's " + fmt(8.65) + " J exceeds their damping (" +
+          fmt(dampingWork_J(r, e) + dampingWork_J(r, sh), 2) + " J here). It does suggest that the thesis's damping did not "
+          "act in full in its inverse dynamics, or that its elbow moved less than its hand path implies; the printed "
+          "numbers cannot tell which. emusim keeps the printed damping; its suited rigid elbow work is " + fmt(work(*rs, "elbow"), 2) + " J.\n\n";
   }
 
   md += "## Self-checks\n\n| condition | payload displacement (m) | max hand error (mm) | max constraint error | "

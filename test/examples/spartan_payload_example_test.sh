@@ -88,6 +88,17 @@ expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir
 "$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null || fail "rerun"
 [[ "$(ls "$dir/study" | grep -c _suited)" -eq 0 && -d "$dir/study/rigid_unsuited" ]] || fail "rerun left stale folders: $(ls "$dir/study")"
 [[ "$(ls -a "$dir" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "temporary folders left: $(ls -a "$dir")"
+# --output never deletes what is not a study: a folder with other files, or a file, is refused
+# (before any simulation) and left as it was; a trailing slash names the same folder.
+mkdir -p "$dir/mine" && echo "my notes" > "$dir/mine/notes.txt" && echo "a file" > "$dir/afile"
+for target in "$dir/mine" "$dir/afile"; do
+  "$example" --output "$target" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "$target: exit 0"
+  grep -q "^error: .*$target exists and is not a" "$dir/stderr" || fail "$target: $(cat "$dir/stderr")"
+done
+[[ "$(cat "$dir/mine/notes.txt")" == "my notes" && "$(ls "$dir/mine")" == "notes.txt" && "$(cat "$dir/afile")" == "a file" ]] ||
+  fail "a refused --output was changed"
+"$example" --output "$dir/study/" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" || fail "trailing slash: $(cat "$dir/stderr")"
+[[ -d "$dir/study/rigid_unsuited" && "$(ls -a "$dir/study" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "trailing slash: $(ls -a "$dir/study")"
 # A study that fails in a later condition (a bad suit file breaks only the suited ones) writes
 # nothing and leaves the previous study untouched.
 rm -rf "$dir/models" && cp -r "$(dirname "$0")/../../models" "$dir/models"

@@ -54,7 +54,7 @@ TEST_CASE("Static equilibrium of two springs in series under an angle constraint
   CHECK(std::abs(s.getUDot()[1]) < 1e-8);
 }
 
-TEST_CASE("Static equilibrium rejects a system with velocity constraints and reports non-convergence") {
+TEST_CASE("Static equilibrium rejects velocity constraints and a system with no stiffness") {
   TwoPins m;
   SimTK::MultibodySystem& system = m.system;
   SimTK::MobilizedBody::Pin &a = m.a, &b = m.b;
@@ -64,7 +64,7 @@ TEST_CASE("Static equilibrium rejects a system with velocity constraints and rep
   SimTK::State s = system.getDefaultState();
   CHECK_THROWS_WITH(solveStaticEquilibrium(system, s, {a.getFirstQIndex(s)}, {a.getFirstUIndex(s)}),
                     Contains("only holonomic constraints"));
-  // A constant torque with no spring has no equilibrium: a clear error, not a hang.
+  // A constant torque with no spring has no equilibrium (and no stiffness): a clear error, not a hang.
   SimTK::MultibodySystem free;
   SimTK::SimbodyMatterSubsystem m2(free);
   SimTK::GeneralForceSubsystem f2(free);
@@ -73,7 +73,7 @@ TEST_CASE("Static equilibrium rejects a system with velocity constraints and rep
   free.realizeTopology();
   SimTK::State s2 = free.getDefaultState();
   CHECK_THROWS_WITH(solveStaticEquilibrium(free, s2, {c.getFirstQIndex(s2)}, {c.getFirstUIndex(s2)}),
-                    Contains("no convergence"));
+                    Contains("singular Newton matrix"));
 }
 
 TEST_CASE("Every Spartan condition starts at rest in equilibrium: no start-up transient") {

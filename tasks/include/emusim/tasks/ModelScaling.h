@@ -19,6 +19,15 @@ struct ModelScaling {
   // scales r_shoulder and l_shoulder); a missing entry is 1.
   std::map<std::string, double> suitLoopAmplitude;
   double suitDamping = 1.0;  // c of every suit joint
+  // The arms' passive bias angles (shoulder, elbow, wrist coordinates; the zero-g neutral posture
+  // [E]) times this factor. The lower-body biases are the thesis's initial posture and stay.
+  double armBias = 1.0;
+  // Angle mapping override per suit loop (as suitLoopAmplitude): suit angle = sign * q + offset.
+  struct Mapping {
+    double sign = 1.0;
+    double offset_rad = 0.0;
+  };
+  std::map<std::string, Mapping> suitAngleMapping;
 
   // Throws emusim::Error on a non-finite factor, a negative passive or damping factor, or an
   // amplitude entry that names no suit loop of `knownLoops`.

@@ -5,10 +5,15 @@
 // if it holds in the baseline and in every variant, fragile if it holds in the baseline but flips
 // in some variant, not reproduced if it fails in the baseline.
 //
-// Groups (all estimates [E], see models/): lower-body passive k and b; arm passive k and b; the
-// amplitude of each suit loop (shoulder, elbow, knee, ankle); suit damping c; payload mass and
-// inertia. One more variant flips the ankle suit torque's sign (the thesis's code as printed,
-// models/emu/suit.csv).
+// Groups: lower-body passive k and b [E]; arm passive k and b [E]; the amplitude of each suit
+// loop (shoulder, elbow, knee [E]; ankle, the thesis's fit); suit damping c (the thesis's 10
+// N m s/rad, in case it did not act in full); the arms' passive biases [E]; the payload's
+// rotational inertia (box size [E]; the payload's orientation is held, so it should not matter)
+// and its mass (the thesis's 1200 kg; other Spartan carriers are 1360 kg). Two more variants
+// test a reading of the
+// thesis's code: the ankle suit torque's sign as printed, and the other possible shoulder angle
+// mapping (models/emu/suit.csv). Not varied: the passive stops, the reversal-curve family's
+// exponent, the segment inertias.
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/StudyReport.h"
 
