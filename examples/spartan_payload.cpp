@@ -274,7 +274,7 @@ int run(int argc, char** argv) {
         << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
         << interval << " s; the pull starts "
         << (thesisStart ? std::string("from the thesis's initial posture at rest (--thesis-start)")
-                        : std::string("from the static equilibrium next to the thesis's initial posture (compliant) or from "
+                        : std::string("from the static equilibrium reached from the thesis's initial posture (compliant; see the start section for how far it lies) or from "
                                       "that posture (rigid)"))
         << (hold > 0 ? ", after holding the payload still for " + std::to_string(hold) + " s" : std::string())
         << "; Runge-Kutta-Merson, accuracy " << base.integratorAccuracy

@@ -289,7 +289,7 @@ void PayloadTranslationTask::settleToEquilibrium() {
   try {
     equilibrium_ = solveStaticEquilibrium(m.getSystem(), initial_, freeQ, freeU, onLegs);
   } catch (const Error& e) {
-    throw Error("payload task " + conditionName() + ": no equilibrium start near the thesis's posture (" + e.what() + ")");
+    throw Error("payload task " + conditionName() + ": no equilibrium start found from the thesis's posture (" + e.what() + ")");
   }
   for (std::size_t i = 0; i < freeQ.size(); ++i) startShift_rad_[i] = initial_.getQ()[freeQ[i]] - thesisQ[freeQ[i]];
 }

@@ -447,8 +447,9 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
         "1200 kg payload [M] and its box inertia [E]) and the minimum-norm split rule; it is the least estimate-dependent result.\n"
         "- **The split between the two hands and the two feet** is our documented rule (least squares of joint torques), "
         "not the thesis's (its rule is not stated); it is symmetric for this symmetric task.\n"
-        "- **The start** is a static equilibrium near the thesis's posture (section above), not the thesis's posture itself, "
-        "wherever the suit's and the arms' passive torques at that posture do not balance.\n";
+        "- **The start** (compliant) is the static equilibrium reached from the thesis's posture, not that posture: the "
+        "arms settle toward their estimated zero-g biases [E] (the unsuited elbow from 5 to about 86 deg), so the compliant "
+        "comparisons start from a different arm posture than the thesis's (section above).\n";
   return md;
 }
 
