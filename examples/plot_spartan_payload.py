@@ -642,7 +642,16 @@ def main(argv):
                         help="where to write the PNG files (default DIR/figures)")
     parser.add_argument("--jobs", type=int, choices=(1, 2), default=min(2, os.cpu_count() or 1),
                         help="processes drawing the figures (default 2, or 1 on one core)")
+    parser.add_argument("--wait-for-go", action="store_true",
+                        help="load matplotlib, then wait for a line 'go' on standard input before "
+                             "reading DIR (spartan_payload starts the script before its simulations); "
+                             "end of input without 'go' exits without drawing")
     args = parser.parse_args(argv[1:])
+    if args.wait_for_go:
+        _import_matplotlib()
+        if sys.stdin.readline().strip() != "go":
+            print("not drawn: the study did not complete")
+            return 0
     directory = args.dir
     out_dir = args.figures_dir or os.path.join(directory, "figures")
     try:

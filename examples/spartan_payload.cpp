@@ -15,6 +15,7 @@
 #include "emusim/tasks/StudyReport.h"
 
 #include <fcntl.h>
+#include <cerrno>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -82,27 +83,56 @@ std::string scriptPath() {
   return "";
 }
 
-// Runs the figures script on DIR without a shell (any path is safe), its output in
-// DIR/figures.log. The data files are already written when it runs.
-void runPlotScript(const std::string& script, const std::string& dir) {
-  const std::string log = dir + "/figures.log";
-  posix_spawn_file_actions_t io;
-  posix_spawn_file_actions_init(&io);
-  posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&io, STDOUT_FILENO, STDERR_FILENO);
-  const std::string python = "/usr/bin/python3";
-  std::vector<char*> args{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
-                          const_cast<char*>(dir.c_str()), nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, python.c_str(), &io, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&io);
-  if (spawned != 0)
-    throw emusim::Error("the data files are written, but " + python + " could not be started for the figures (" +
-                        std::strerror(spawned) + "); use --no-figures to skip them");
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw emusim::Error("the plotting script failed");
-}
+// The figures script, started before the simulations so that Python and matplotlib load while
+// they run (about 0.5 s of the main job): it waits on its standard input and draws when told
+// "go", once the data files are written; if the study fails first, the pipe closes and it exits
+// without drawing. Runs without a shell (any path is safe); its output goes to DIR/figures.log.
+class PlotProcess {
+public:
+  PlotProcess(const std::string& script, const std::string& dir) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw emusim::Error(std::string("cannot create a pipe for the figures script (") + std::strerror(errno) + ")");
+    const std::string log = dir + "/figures.log";
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_adddup2(&io, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addclose(&io, fds[1]);
+    posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&io, STDOUT_FILENO, STDERR_FILENO);
+    const std::string python = "/usr/bin/python3", wait = "--wait-for-go";
+    std::vector<char*> args{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()), const_cast<char*>(wait.c_str()),
+                            const_cast<char*>(dir.c_str()), nullptr};
+    const int spawned = posix_spawn(&pid_, python.c_str(), &io, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&io);
+    ::close(fds[0]);
+    if (spawned != 0) {
+      ::close(fds[1]);
+      throw emusim::Error(python + " could not be started for the figures (" + std::strerror(spawned) +
+                          "); use --no-figures to skip them");
+    }
+    go_ = fds[1];
+  }
+  PlotProcess(const PlotProcess&) = delete;
+  PlotProcess& operator=(const PlotProcess&) = delete;
+  ~PlotProcess() {  // not told to draw: let it exit
+    if (go_ >= 0) ::close(go_);
+    if (pid_ > 0) ::waitpid(pid_, nullptr, 0);
+  }
+  // The data files are complete: draws them and waits. Throws if the script fails.
+  void draw() {
+    const ssize_t n = ::write(go_, "go\n", 3);
+    ::close(go_);
+    go_ = -1;
+    int status = 0;
+    const bool waited = ::waitpid(pid_, &status, 0) == pid_;
+    pid_ = -1;
+    if (n != 3 || !waited || !WIFEXITED(status) || WEXITSTATUS(status) != 0) throw emusim::Error("the plotting script failed");
+  }
+
+private:
+  pid_t pid_ = -1;
+  int go_ = -1;
+};
 
 // The file that marks a folder as a study this program wrote: only such a folder (or an empty
 // one) is ever replaced, so --output can never delete a user's other files.
@@ -209,6 +239,30 @@ int run(int argc, char** argv) {
   base.hold_s = hold;
   base.equilibriumStart = !thesisStart;
   std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
+  // Everything goes into a temporary folder beside DIR, moved into place when complete.
+  namespace fs = std::filesystem;
+  const fs::path target = studyPath(dir);
+  checkReplaceable(target);
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the study's temporary folder");
+  struct Cleanup {
+    fs::path path;
+    bool keep = false;
+    ~Cleanup() {
+      std::error_code e;
+      if (!keep) fs::remove_all(path, e);
+    }
+  } cleanup{tmp};
+  // The figures script starts now, to load while the simulations run (it draws on "go").
+  std::unique_ptr<PlotProcess> plotter;
+  if (figures) {
+    const std::string script = scriptPath();
+    if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
+    plotter = std::make_unique<PlotProcess>(script, tmp.string());
+  }
   std::vector<emusim::PayloadTaskOptions> options;
   for (const std::string& c : conditions) options.push_back(emusim::conditionOptions(base, c));
   const auto phase0 = std::chrono::steady_clock::now();
@@ -246,23 +300,6 @@ int run(int argc, char** argv) {
     std::printf("sensitivity: %.1f s wall\n", sens->wall_s);
   }
 
-  // Everything goes into a temporary folder beside DIR, moved into place when complete.
-  namespace fs = std::filesystem;
-  const fs::path target = studyPath(dir);
-  checkReplaceable(target);
-  std::error_code ec;
-  fs::create_directories(target.parent_path(), ec);
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the study's temporary folder");
-  struct Cleanup {
-    fs::path path;
-    bool keep = false;
-    ~Cleanup() {
-      std::error_code e;
-      if (!keep) fs::remove_all(path, e);
-    }
-  } cleanup{tmp};
   for (std::size_t k = 0; k < conditions.size(); ++k) {
     const std::string folder = tmp.string() + "/" + conditions[k];
     fs::create_directories(folder, ec);
@@ -300,12 +337,10 @@ int run(int argc, char** argv) {
                                                           emusim::modelFile("tasks/spartan_thesis_torque_ranges.csv")));
   double figures_s = 0;
   std::string figureError;
-  if (figures) {
-    const std::string script = scriptPath();
-    if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
+  if (plotter) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      runPlotScript(script, out);
+      plotter->draw();
     } catch (const emusim::Error& e) {
       figureError = e.what();
     }
