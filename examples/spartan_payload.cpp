@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -153,9 +154,17 @@ void checkReplaceable(const std::filesystem::path& dir) {
   if (!fs::exists(st)) return;
   if (!fs::is_directory(st))
     throw emusim::Error(dir.string() + " exists and is not a folder; choose another --output");
-  if (fs::is_empty(dir, ec) || fs::exists(dir / kStudyMarker)) return;
-  throw emusim::Error(dir.string() + " exists and is not a study folder of spartan_payload (no " + kStudyMarker +
-                      " in it); it is left as it is: choose another --output or remove it");
+  if (fs::exists(dir / kStudyMarker)) return;
+  // A study of an earlier version has no marker: replaceable if it holds nothing but what a study
+  // writes.
+  static const std::set<std::string> studyEntries{"summary.csv", "checks.csv", "report.md", "figures", "figures.log",
+                                                  "suit_major_loops.csv", "sensitivity.csv", "sensitivity_findings.csv",
+                                                  "rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
+    if (!studyEntries.count(e.path().filename().string()))
+      throw emusim::Error(dir.string() + " exists and is not a study folder of spartan_payload (it holds " +
+                          e.path().filename().string() + "); it is left as it is: choose another --output or remove it");
+  if (ec) throw emusim::Error(dir.string() + ": cannot read the folder (" + ec.message() + ")");
 }
 
 // Replaces `dir` by the complete study in `tmp` (same parent folder). An old study there is moved

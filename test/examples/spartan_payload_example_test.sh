@@ -93,10 +93,14 @@ expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir
 mkdir -p "$dir/mine" && echo "my notes" > "$dir/mine/notes.txt" && echo "a file" > "$dir/afile"
 for target in "$dir/mine" "$dir/afile"; do
   "$example" --output "$target" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "$target: exit 0"
-  grep -q "^error: .*$target exists and is not a" "$dir/stderr" || fail "$target: $(cat "$dir/stderr")"
+  grep -q "^error: $target exists and is not a" "$dir/stderr" || fail "$target: $(cat "$dir/stderr")"
 done
 [[ "$(cat "$dir/mine/notes.txt")" == "my notes" && "$(ls "$dir/mine")" == "notes.txt" && "$(cat "$dir/afile")" == "a file" ]] ||
   fail "a refused --output was changed"
+# A study folder of an earlier version (no marker, only study files) is replaced.
+rm -f "$dir/study/.emusim-study"
+"$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" || fail "unmarked study: $(cat "$dir/stderr")"
+[[ -e "$dir/study/.emusim-study" ]] || fail "unmarked study: not replaced"
 "$example" --output "$dir/study/" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" || fail "trailing slash: $(cat "$dir/stderr")"
 [[ -d "$dir/study/rigid_unsuited" && "$(ls -a "$dir/study" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "trailing slash: $(ls -a "$dir/study")"
 # A study that fails in a later condition (a bad suit file breaks only the suited ones) writes
