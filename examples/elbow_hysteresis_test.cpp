@@ -88,13 +88,8 @@ int run(int argc, char** argv) {
                    "(time_s,angle_deg,torque_Nm; default DIR/elbow_trace.csv, or TRACE.csv with --output).\n"
                    "  --smooth   C1 Everett cells instead of the thesis's bilinear ones\n";
       return 0;
-    } else throw emusim::UsageError{"unknown option '" + a + "'"};
+    } else throw emusim::UsageError{"unknown option '" + emusim::printable(a) + "'"};
   }
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
-    throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
-
   const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
   const auto model = std::make_shared<const emusim::PreisachModel>(
       emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface));
@@ -128,11 +123,13 @@ int run(int argc, char** argv) {
 
   std::string trace = "time_s,angle_deg,torque_Nm\n";
   std::string interface60;
+  std::size_t traceRows = 0;
   auto record = [&](const SimTK::State& s) {
     system.realize(s, SimTK::Stage::Velocity);
     const double angle_deg = suit.getAngle_rad(s) * emusim::kDegPerRad;
-    trace += emusim::formatFullPrecision(s.getTime()) + "," + emusim::formatFullPrecision(angle_deg) + "," +
-             emusim::formatFullPrecision(suit.getSuitTorque_Nm(s)) + "\n";
+    ++traceRows;
+    trace += emusim::formatFullPrecision(s.getTime()) + "," + emusim::formatResult(angle_deg, "angle_deg", traceRows) + "," +
+             emusim::formatResult(suit.getSuitTorque_Nm(s), "torque_Nm", traceRows) + "\n";
     if (interface60.empty() && s.getTime() >= 60.0) {
       const emusim::PreisachHistory h = suit.getCurrentHistory(s);
       interface60 = "index,turning_point_deg,torque_Nm,current_angle_deg,time_s\n";
@@ -169,8 +166,15 @@ int run(int argc, char** argv) {
   for (int a = lo; a <= hi; ++a)
     for (int b = lo; b <= a; ++b)
       everett += std::to_string(a) + "," + std::to_string(b) + "," +
-                 emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
+                 emusim::formatResult(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg), "everett_Nm",
+                                      static_cast<std::size_t>((a - lo) * (a - lo + 1) / 2 + (b - lo) + 1)) + "\n";
 
+  // Only now, with every result computed, is the output folder created: a run that fails
+  // (a bad model file, a failed simulation) leaves nothing behind.
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir))
+    throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
   if (tracePath.empty()) tracePath = dir + "/elbow_trace.csv";
   emusim::writeFileAtomically(tracePath, trace);
   emusim::writeFileAtomically(dir + "/everett_surface.csv", everett);

@@ -2,6 +2,7 @@
 
 #include "emusim/Error.h"
 #include "emusim/humanmodel/PassiveJointForce.h"
+#include "emusim/suitmodel/ModelFiles.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -18,7 +19,16 @@ SimTK::Transform toTransform(const UrdfPose& pose) {
                           SimTK::Vec3(pose.p_m[0], pose.p_m[1], pose.p_m[2]));
 }
 
-SimTK::MassProperties toMassProperties(const UrdfLink& link) {
+// A Simbody exception (e.g. an inertia that Simbody's own check rejects after re-expression)
+// becomes an emusim::Error that names the file and the element.
+std::string simbodyReason(const std::exception& e) {
+  std::string why = e.what();
+  for (char& c : why)
+    if (c == '\n' || c == '\r') c = ' ';
+  return why;
+}
+
+SimTK::MassProperties toMassPropertiesUnchecked(const UrdfLink& link) {
   if (!link.hasInertial || link.inertial.mass_kg == 0)
     return SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0));
   const UrdfInertial& in = link.inertial;
@@ -29,6 +39,14 @@ SimTK::MassProperties toMassProperties(const UrdfLink& link) {
   const SimTK::Inertia I_C_L = I_C_C.reexpress(~X_LC.R());
   const SimTK::Vec3 com_L = X_LC.p();
   return SimTK::MassProperties(in.mass_kg, com_L, I_C_L.shiftFromMassCenter(-com_L, in.mass_kg));
+}
+
+SimTK::MassProperties toMassProperties(const UrdfLink& link, const std::string& source) {
+  try {
+    return toMassPropertiesUnchecked(link);
+  } catch (const std::exception& e) {
+    throw Error(source + ": link '" + link.name + "': Simbody rejects its mass properties: " + simbodyReason(e));
+  }
 }
 
 SimTK::UnitVec3 axisOf(const UrdfJoint& j) {
@@ -82,7 +100,7 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
 
   // Root welded to Ground.
   const UrdfLink& root = description_.link(description_.rootLinkName());
-  MobilizedBody::Weld rootBody(matter_.Ground(), Transform(), Body::Rigid(toMassProperties(root)),
+  MobilizedBody::Weld rootBody(matter_.Ground(), Transform(), Body::Rigid(toMassProperties(root, src)),
                                Transform());
   bodies_[root.name] = rootBody.getMobilizedBodyIndex();
 
@@ -94,7 +112,7 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     const UrdfJoint& last = triple.empty() ? j : *triple[2];
     const UrdfLink& child = description_.link(last.childLink);
     MobilizedBody& parent = matter_.updMobilizedBody(bodies_.at(j.parentLink));
-    const Body::Rigid body(toMassProperties(child));
+    const Body::Rigid body(toMassProperties(child, src));
     const Transform X_PJ = toTransform(j.X_PJ);
     MobilizedBodyIndex index;
     std::vector<std::pair<std::string, bool>> mobilities;  // (name, rotational)
@@ -184,8 +202,14 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
                     c.link + "', which " + src + " does not have");
       const auto& I = c.inertia_kgm2;
       const Vec3 com_L(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2]);
-      const Inertia I_C(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
-      const Inertia I_Lo = I_C.shiftFromMassCenter(-com_L, c.mass_kg);
+      Inertia I_Lo;
+      try {
+        const Inertia I_C(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
+        I_Lo = I_C.shiftFromMassCenter(-com_L, c.mass_kg);
+      } catch (const std::exception& e) {
+        throw Error(options.suit->sourceName() + ": component '" + c.name + "' on link '" + c.link +
+                    "': Simbody rejects its mass properties: " + simbodyReason(e));
+      }
       auto it = perLink.find(c.link);
       if (it == perLink.end()) {
         order.push_back(c.link);
@@ -199,7 +223,13 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     for (const std::string& link : order) {
       const auto& acc = perLink.at(link);
       const double m = acc.first;
-      const MassProperties mp(m, acc.second.first / m, acc.second.second);
+      MassProperties mp;
+      try {
+        mp = MassProperties(m, acc.second.first / m, acc.second.second);
+      } catch (const std::exception& e) {
+        throw Error(options.suit->sourceName() + ": the EMU components on link '" + link +
+                    "' together: Simbody rejects their mass properties: " + simbodyReason(e));
+      }
       MobilizedBody::Weld weld(matter_.updMobilizedBody(bodies_.at(link)), Transform(),
                                Body::Rigid(mp), Transform());
       suitBodies_.push_back(weld.getMobilizedBodyIndex());
@@ -250,17 +280,13 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
 }
 
 std::string HumanModel::findModelsDir() {
-  if (const char* env = std::getenv("EMUSIM_MODELS_DIR")) return env;
-#ifdef EMUSIM_SOURCE_MODELS_DIR
-  if (fileExists(std::string(EMUSIM_SOURCE_MODELS_DIR) + "/astronaut/astronaut.urdf"))
-    return EMUSIM_SOURCE_MODELS_DIR;
-#endif
-#ifdef EMUSIM_INSTALL_MODELS_DIR
-  if (fileExists(std::string(EMUSIM_INSTALL_MODELS_DIR) + "/astronaut/astronaut.urdf"))
-    return EMUSIM_INSTALL_MODELS_DIR;
-#endif
-  throw Error("cannot find the emusim models folder (astronaut/astronaut.urdf); set "
-              "EMUSIM_MODELS_DIR");
+  // The one lookup rule of suitmodel's ModelFiles.h, so the suit files and the astronaut come
+  // from the same folder (an empty EMUSIM_MODELS_DIR counts as unset in both).
+  const std::string dir = modelsDirectory();
+  if (!fileExists(dir + "/astronaut/astronaut.urdf"))
+    throw Error("cannot find the emusim models folder: " + dir + "/astronaut/astronaut.urdf does not exist; set "
+                "EMUSIM_MODELS_DIR");
+  return dir;
 }
 
 std::unique_ptr<HumanModel> HumanModel::makeAstronaut(const AstronautOptions& options) {

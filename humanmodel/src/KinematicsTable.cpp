@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace emusim {
 
@@ -64,10 +65,9 @@ KinematicsTable KinematicsTable::readFile(const std::string& path) {
     throw Error(path + ": unknown kinematics format '." + ext +
                 "'; expected .csv (radians) or an OpenSim .mot/.sto");
   }
-  for (std::size_t i = 0; i < k.labels_.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (k.labels_[i] == k.labels_[j])
-        throw Error(path + ": column '" + k.labels_[i] + "' appears twice");
+  std::set<std::string> seen;  // n log n: a file may have very many columns
+  for (const std::string& label : k.labels_)
+    if (!seen.insert(label).second) throw Error(path + ": column '" + printable(label) + "' appears twice");
   if (k.time_.empty()) throw Error(path + ": no frames");
   for (std::size_t r = 1; r < k.time_.size(); ++r)
     if (!(k.time_[r] > k.time_[r - 1]))
@@ -95,13 +95,28 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
                   " (expected <coordinate>, <coordinate>_speed or <coordinate>_acceleration)");
   }
 
+  // A coordinate named like another's speed or acceleration column ("x" and "x_speed") makes
+  // the column "x_speed" mean two things; reject the pair rather than guess.
+  for (const auto& c : coords)
+    for (const char* suffix : {"_speed", "_acceleration"})
+      if (model.findCoordinateIndex(c.name + suffix) >= 0)
+        throw Error(source_ + ": the model " + model.getDescription().sourceName() + " has coordinates '" + c.name +
+                    "' and '" + c.name + suffix + "', so a column '" + c.name + suffix +
+                    "' would be ambiguous (that coordinate, or the " + (suffix[1] == 's' ? "speed" : "acceleration") +
+                    " of '" + c.name + "'); rename one of them");
+
   CoordinateTrajectory out;
   out.time_s = time_;
   out.q.resize(frames, n);
   out.qdot.resize(frames, n);
   out.qddot.resize(frames, n);
+  // The spline is fitted on the time normalized to [0, 1] and its derivatives scaled back.
+  // Raw times of 1e80 s overflow inside SimTK's search for the GCV smoothing parameter and make
+  // it loop forever; on normal times the normalization changes the torques by round-off only
+  // (the test ".mot in degrees and CSV in radians" holds them to 1e-9).
+  const double t0 = time_.front(), span = time_.back() - time_.front();
   SimTK::Vector x(frames);
-  for (int r = 0; r < frames; ++r) x[r] = time_[static_cast<std::size_t>(r)];
+  for (int r = 0; r < frames; ++r) x[r] = frames > 1 ? (time_[static_cast<std::size_t>(r)] - t0) / span : 0.0;
 
   auto splineDerivatives = [&](const std::vector<double>& values, const std::string& what,
                                int order1, int order2, SimTK::Matrix& d1, SimTK::Matrix* d2,
@@ -111,14 +126,24 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
                   "degree-" + std::to_string(splineDegree) + " smoothing spline for '" + what +
                   "' (need " + std::to_string(splineDegree + 1) +
                   "); give _speed and _acceleration columns or more frames");
+    if (!(span > 0) || !std::isfinite(span))
+      throw Error(source_ + ": the time span " + std::to_string(span) + " s cannot be differentiated over");
     SimTK::Vector y(frames);
     for (int r = 0; r < frames; ++r) y[r] = values[static_cast<std::size_t>(r)];
     SimTK::SplineFitter<SimTK::Real> fitter =
         SimTK::SplineFitter<SimTK::Real>::fitFromGCV(splineDegree, x, y);
     const SimTK::Spline_<SimTK::Real>& spline = fitter.getSpline();
+    auto derivative = [&](int order, int r) {
+      double d = spline.calcDerivative(order, x[r]);
+      for (int k = 0; k < order; ++k) d /= span;
+      if (!std::isfinite(d))
+        throw Error(source_ + ":" + std::to_string(lines_[static_cast<std::size_t>(r)]) + ": the derivative of '" + what +
+                    "' from the smoothing spline is not finite (time steps too short for the values?)");
+      return d;
+    };
     for (int r = 0; r < frames; ++r) {
-      d1(r, col) = spline.calcDerivative(order1, x[r]);
-      if (d2) (*d2)(r, col) = spline.calcDerivative(order2, x[r]);
+      d1(r, col) = derivative(order1, r);
+      if (d2) (*d2)(r, col) = derivative(order2, r);
     }
   };
 

@@ -1,6 +1,7 @@
 #include "emusim/humanmodel/UrdfDescription.h"
 
 #include "emusim/Error.h"
+#include "XmlBounds.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -17,6 +18,8 @@
 
 namespace emusim {
 
+using detail::checkXmlBounds;
+
 namespace {
 
 // Collects urdfdom's console_bridge messages during one parse, so that the reason for a
@@ -25,8 +28,25 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
   }
   std::vector<std::string> messages;
+  // urdfdom reports some errors and goes on: an unparsable <mass> or <inertia> value drops that
+  // link's inertial and the model still "parses". Every one of them is fatal here.
+  std::vector<std::string> errors;
+};
+
+// urdfdom's links hold their children by shared_ptr; a joint cycle makes a ring of them that
+// would never be freed. Cutting the child lists when the parse is done frees every link.
+struct LinkRingBreaker {
+  urdf::ModelInterfaceSharedPtr& model;
+  ~LinkRingBreaker() {
+    if (!model) return;
+    for (auto& kv : model->links_) {
+      kv.second->child_links.clear();
+      kv.second->child_joints.clear();
+    }
+  }
 };
 
 std::mutex& parseMutex() {
@@ -93,6 +113,12 @@ void checkInertial(const UrdfLink& link, const std::string& source) {
 std::string readWholeFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the URDF file for reading");
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size > static_cast<std::streamoff>(detail::kMaxXmlBytes))
+    throw Error(path + ": the URDF file has " + std::to_string(static_cast<long long>(size)) + " bytes, more than the " +
+                std::to_string(detail::kMaxXmlBytes) + " accepted");
+  in.seekg(0, std::ios::beg);
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path + ": error while reading the URDF file");
@@ -118,7 +144,9 @@ UrdfDescription UrdfDescription::readFile(const std::string& path) {
 }
 
 UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {
+  checkXmlBounds(xml, sourceName);  // before TinyXML's recursive parser (in urdfdom) sees it
   urdf::ModelInterfaceSharedPtr model;
+  const LinkRingBreaker ringBreaker{model};
   CapturingOutputHandler capture;
   {
     std::lock_guard<std::mutex> lock(parseMutex());
@@ -139,6 +167,11 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     }
     if (why.empty()) why = "not a valid URDF document";
     throw Error(sourceName + ": URDF rejected by urdfdom: " + why);
+  }
+  if (!capture.errors.empty()) {
+    std::string why;
+    for (const std::string& m : capture.errors) why += (why.empty() ? "" : "; ") + m;
+    throw Error(sourceName + ": URDF rejected: urdfdom reports " + printable(why, 400));
   }
 
   UrdfDescription d;

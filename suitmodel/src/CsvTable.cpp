@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace emusim {
@@ -19,11 +20,12 @@ std::string trim(const std::string& s) {
 }
 
 // Fields separated by commas; a field in double quotes may contain commas, and "" inside it is
-// a literal quote (RFC 4180). Returns false for an unterminated quote.
+// a literal quote (RFC 4180). Returns false for an unterminated quote. Linear in the line's
+// length: whether the field so far is blank is tracked, never recomputed.
 bool splitFields(const std::string& line, std::vector<std::string>& fields) {
   fields.clear();
   std::string field;
-  bool quoted = false, wasQuoted = false;
+  bool quoted = false, wasQuoted = false, blank = true;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char ch = line[i];
     if (quoted) {
@@ -35,15 +37,18 @@ bool splitFields(const std::string& line, std::vector<std::string>& fields) {
       } else {
         field += ch;
       }
-    } else if (ch == '"' && trim(field).empty()) {
+    } else if (ch == '"' && blank) {
       quoted = wasQuoted = true;
+      blank = false;
       field.clear();
     } else if (ch == ',') {
       fields.push_back(wasQuoted ? field : trim(field));
       field.clear();
       wasQuoted = false;
+      blank = true;
     } else {
       field += ch;
+      if (ch != ' ' && ch != '\t' && ch != '\r') blank = false;
     }
   }
   if (quoted) return false;
@@ -65,29 +70,32 @@ CsvTable CsvTable::readFile(const std::string& path) {
 CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName) {
   CsvTable table;
   table.sourceName_ = sourceName;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
   std::string raw;
   std::size_t lineNo = 0;
   while (std::getline(in, raw)) {
     ++lineNo;
     const std::string line = trim(raw);
     if (line.empty()) continue;
-    if (line[0] == '#') {
-      if (table.header_.empty()) table.comments_.push_back(trim(line.substr(1)));
+    // '#' lines are provenance comments only before the header: after it, a line starting
+    // with '#' is a data row (and is rejected if it does not fit), never silently dropped.
+    if (line[0] == '#' && table.header_.empty()) {
+      table.comments_.push_back(trim(line.substr(1)));
       continue;
     }
     std::vector<std::string> fields;
     if (!splitFields(line, fields))
       throw Error(sourceName + ":" + std::to_string(lineNo) + ": unterminated quoted field");
     if (table.header_.empty()) {
+      std::set<std::string> names;  // duplicates found in n log n, not n^2
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (fields[i].empty())
           throw Error(sourceName + ":" + std::to_string(lineNo) + ": header column " +
                       std::to_string(i + 1) + " has no name");
-        for (std::size_t j = 0; j < i; ++j)
-          if (fields[j] == fields[i])
-            throw Error(sourceName + ":" + std::to_string(lineNo) + ": duplicate column '" +
-                        fields[i] + "'");
+        if (!names.insert(fields[i]).second)
+          throw Error(sourceName + ":" + std::to_string(lineNo) + ": duplicate column '" +
+                      printable(fields[i]) + "'");
       }
       table.header_ = fields;
       continue;
@@ -115,19 +123,19 @@ std::size_t CsvTable::columnIndex(const std::string& name) const {
     if (header_[i] == name) return i;
   std::string have;
   for (const auto& h : header_) have += (have.empty() ? "" : ",") + h;
-  throw Error(sourceName_ + ": missing column '" + name + "' (columns are: " + have + ")");
+  throw Error(sourceName_ + ": missing column '" + name + "' (columns are: " + printable(have, 200) + ")");
 }
 
 double CsvTable::value(std::size_t row, std::size_t col) const {
   const std::string& f = rows_[row][col];
-  const std::string where = sourceName_ + ":" + std::to_string(lines_[row]) + ": column '" + header_[col] + "': ";
+  const std::string where = sourceName_ + ":" + std::to_string(lines_[row]) + ": column '" + printable(header_[col]) + "': ";
   char* end = nullptr;
   errno = 0;
   const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
-  if (f.empty() || end != f.c_str() + f.size()) throw Error(where + "'" + f + "' is not a number");
+  if (f.empty() || end != f.c_str() + f.size()) throw Error(where + "'" + printable(f) + "' is not a number");
   // ERANGE with a finite result is an underflow (e.g. 1e-320): the nearest double, kept.
   if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
-    throw Error(where + "value '" + f + "' is not finite");
+    throw Error(where + "value '" + printable(f) + "' is not finite");
   return v;
 }
 

@@ -47,11 +47,13 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
   s.smooth_ = options.interpolation == SurfaceInterpolation::SmoothMonotone;
   const double spacing = options.nodeSpacing_deg * kRadPerDeg;
   s.node_rad_ = detail::uniformGridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing, "surface options: nodeSpacing_deg");
-  if (s.node_rad_.size() < 2) throw Error(s.name_ + ": node spacing larger than the angle range");
   s.inverseSpacing_ = 1.0 / spacing;
   s.cellsPerSide_ = s.node_rad_.size() - 1;
   const std::size_t n = s.node_rad_.size();
   s.value_Nm_.assign(n * n, 0.0);
+  double shortestCell = s.maxAngle_rad_ - s.minAngle_rad_;
+  for (std::size_t i = 0; i + 1 < n; ++i) shortestCell = std::min(shortestCell, s.node_rad_[i + 1] - s.node_rad_[i]);
+  const double reachTolerance = std::min(1e-12, 1e-9 * shortestCell);
 
   // E at the nodes: at fixed beta, piecewise linear in the reversal angle through the
   // diagonal (E = 0) and every reversal curve that reaches beta.
@@ -59,10 +61,16 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
     const double beta = s.node_rad_[j];
     std::vector<double> anchorAlpha{beta}, anchorE{0.0};
     for (const ReversalCurve& c : family.curves()) {
-      if (c.reversal_rad <= beta + 1e-12) continue;
+      // A curve reversing at (or within round-off above) beta does not reach it. The tolerance
+      // is far below the shortest cell, so the curve reversing at the maximum angle always
+      // anchors every beta below it.
+      if (c.reversal_rad <= beta + reachTolerance) continue;
       anchorAlpha.push_back(c.reversal_rad);
       anchorE.push_back(0.5 * (c.torque_Nm.back() - curveTorque_Nm(c, beta)));
     }
+    if (j + 1 < n && anchorAlpha.size() < 2)
+      throw Error(s.name_ + ": no reversal curve reaches " + detail::degreesText(beta) +
+                  " deg, below the maximum angle " + detail::degreesText(s.maxAngle_rad_) + " deg");
     for (std::size_t i = j + 1; i < n; ++i) {
       const double alpha = s.node_rad_[i];
       std::size_t k = 1;

@@ -38,7 +38,7 @@ std::string majorLoopFileForJoint(const std::string& joint) {
     if (joint == known) return modelFile("emu/" + joint + ".csv");
   std::string list;
   for (const auto& known : knownJoints()) list += (list.empty() ? "" : ", ") + known;
-  throw Error("unknown suit joint '" + joint + "' (known: " + list + ", or a path to a major-loop CSV)");
+  throw Error("unknown suit joint '" + printable(joint) + "' (known: " + list + ", or a path to a major-loop CSV)");
 }
 
 }  // namespace emusim

@@ -61,7 +61,13 @@ std::vector<ReversalCurve> thesisCurves(const MajorLoop& loop, const FamilyOptio
   if (!(o.bunching > 0.0)) throw Error("family options: bunching must be > 0");
   if (!(o.risetime > 1.0)) throw Error("family options: risetime must be > 1");
   const double lo = loop.minAngle_rad(), hi = loop.maxAngle_rad();
-  const int steps = static_cast<int>(std::ceil((hi - lo) / kRadPerDeg - 1e-9));
+  // 1-degree steps: bounded like every grid before anything is allocated per step.
+  const double range_deg = (hi - lo) * kDegPerRad;
+  if (!(range_deg + 1 <= static_cast<double>(detail::kMaxGridNodes)) || !(hi - lo >= detail::kMinAngleRange_rad))
+    throw Error(loop.name() + ": thesis construction: the loop's range of " + std::to_string(range_deg) +
+                " deg needs 1-degree steps from " + detail::degreesText(detail::kMinAngleRange_rad) + " deg to " +
+                std::to_string(detail::kMaxGridNodes - 1) + " deg");
+  const int steps = std::max(1, static_cast<int>(std::ceil((hi - lo) / kRadPerDeg - 1e-9)));
   const double h = (hi - lo) / steps;
   const int n = o.curveCount;
   const double breakout = static_cast<double>(steps) / (n + 1);  // steps between break-offs
@@ -128,6 +134,8 @@ TransitionFamily TransitionFamily::generate(const MajorLoop& loop, const FamilyO
                                           : thesisCurves(loop, options);
   if (options.construction == FamilyConstruction::ThesisAppendixA)
     curves.push_back(majorDecreasingBranch(loop, kRadPerDeg));
+  else if (curves.empty())
+    throw Error(loop.name() + ": the reversal-curve grid has no curve");  // uniformGridNodes gives >= 2 nodes
   else
     curves.back() = majorDecreasingBranch(loop, options.curveSpacing_deg * kRadPerDeg);
   return fromCurves(loop.name(), std::move(curves), 1e-9);

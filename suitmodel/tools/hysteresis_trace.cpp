@@ -10,8 +10,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -45,7 +47,7 @@ double parseNumber(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-    throw Usage{option + " expects a number, got '" + text + "'"};
+    throw Usage{option + " expects a number, got '" + emusim::printable(text) + "'"};
   return v;
 }
 
@@ -61,7 +63,7 @@ int run(int argc, char** argv) {
                                   "--reversal-curves", "--family", "--interpolation", "--node-spacing"};
     bool ok = false;
     for (const char* k : known) ok = ok || a == k;
-    if (!ok) throw Usage{"unknown option '" + a + "'"};
+    if (!ok) throw Usage{"unknown option '" + emusim::printable(a) + "'"};
     if (i + 1 >= argc) throw Usage{a + " needs a value"};
     opt[a] = argv[++i];
   }
@@ -103,25 +105,33 @@ int run(int argc, char** argv) {
     if (!(step_deg > 0)) throw Usage{"--everett STEP_DEG must be > 0"};
     const emusim::EverettSurface& s = model.surface();
     const double lo = s.minAngle_rad() * emusim::kDegPerRad, hi = s.maxAngle_rad() * emusim::kDegPerRad;
-    const long n = static_cast<long>(std::floor((hi - lo) / step_deg + 1e-9));
-    if (n > 2000)  // the triangle has (n + 1)(n + 2) / 2 rows: at most about 2 million
-      throw Usage{"--everett " + opt["--everett"] + " deg gives " + std::to_string(n + 1) + " angles over the " +
-                  std::to_string(hi - lo) + " deg range; at most 2001 are allowed"};
+    // Counted in double and checked before any conversion to an integer: a tiny step gives a
+    // count far beyond every integer type.
+    const double intervals = std::floor((hi - lo) / step_deg + 1e-9);
+    if (!(intervals <= 2000)) {  // the triangle has (n + 1)(n + 2) / 2 rows: at most about 2 million
+      std::ostringstream count;
+      if (intervals < 1e15) count << std::fixed << std::setprecision(0) << intervals + 1;
+      else count << std::setprecision(3) << intervals + 1;
+      throw Usage{"--everett " + emusim::printable(opt["--everett"]) + " deg gives " + count.str() +
+                  " angles over the " + std::to_string(hi - lo) + " deg range; at most 2001 are allowed"};
+    }
+    const long n = static_cast<long>(intervals);
     out = "alpha_deg,beta_deg,everett_Nm\n";
     for (long i = 0; i <= n; ++i)
       for (long j = 0; j <= i; ++j) {
         const double a = lo + i * step_deg, b = lo + j * step_deg;
         out += emusim::formatFullPrecision(a) + "," + emusim::formatFullPrecision(b) + "," +
-               emusim::formatFullPrecision(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg)) + "\n";
+               emusim::formatResult(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg), "everett_Nm",
+                                    static_cast<std::size_t>(i * (i + 1) / 2 + j + 1)) + "\n";
       }
   } else {
     const emusim::CsvTable input = emusim::CsvTable::readFile(opt["--input"]);
     const std::vector<double> angle_deg = input.column("angle_deg");
     emusim::PreisachHistory history = model.makeHistory(initial, angle_deg.front() * emusim::kRadPerDeg);
     out = "angle_deg,torque_Nm\n";
-    for (double a : angle_deg) {
-      const double torque = model.advance(history, a * emusim::kRadPerDeg);
-      out += emusim::formatFullPrecision(a) + "," + emusim::formatFullPrecision(torque) + "\n";
+    for (std::size_t r = 0; r < angle_deg.size(); ++r) {
+      const double torque = model.advance(history, angle_deg[r] * emusim::kRadPerDeg);
+      out += emusim::formatFullPrecision(angle_deg[r]) + "," + emusim::formatResult(torque, "torque_Nm", r + 1) + "\n";
     }
   }
   emusim::writeFileAtomically(opt["--output"], out);

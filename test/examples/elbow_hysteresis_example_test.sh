@@ -24,4 +24,15 @@ paste -d, "$dir/elbow_trace.csv" "$dir/retrace.csv" | awk -F, 'NR > 1 {
 for f in figure_4_1_elbow_hysteresis.png figure_4_2_everett_surface.png; do
   [[ "$(head -c 4 "$dir/$f" | tail -c 3)" == "PNG" ]] || { echo "FAIL: $f is not a PNG"; exit 1; }
 done
+# Hardening (issue 10): a run that fails leaves no output folder (it used to be created
+# first), and an elbow loop spanning almost no angle is an error line, not a segfault.
+mkdir -p "$dir/badmodels/emu"
+printf 'angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n0,0,0\n1e-10,1,0.5\n2e-10,2,2\n' > "$dir/badmodels/emu/elbow.csv"
+set +e
+EMUSIM_MODELS_DIR="$dir/badmodels" "$example" --output-dir "$dir/failed_run" > /dev/null 2> "$dir/failed_run.stderr"
+rc=$?
+set -e
+[[ $rc -eq 1 ]] || { echo "FAIL: a tiny-range elbow loop exited $rc (expected 1)"; exit 1; }
+grep -q "^error: .*too short for a grid" "$dir/failed_run.stderr" || { echo "FAIL: stderr: $(cat "$dir/failed_run.stderr")"; exit 1; }
+[[ ! -e "$dir/failed_run" ]] || { echo "FAIL: the failed run created its output folder"; exit 1; }
 echo "elbow hysteresis example passed"

@@ -59,6 +59,27 @@ expect_error "both modes" "exactly one of --input" --joint elbow --input "$dir/m
 expect_error "grid too fine" "1e-09 deg is too fine for the 115 deg range.*at most 2001" --joint elbow --input "$dir/motion.csv" --node-spacing 1e-9
 expect_error "everett too fine" "gives 19167 angles.*at most 2001" --joint elbow --everett 0.006
 
+# Hardening (issue 10). Each case crashed, or wrote a wrong result with exit 0, before the fix.
+# A tiny step overflowed the row count's conversion: an empty file and exit 0.
+expect_error "everett step 1e-300" "--everett 1e-300 deg gives 1.15e.302 angles.*at most 2001" --joint elbow --everett 1e-300
+grep -q -- "-9223372036854775808" "$dir/stderr" && fail "everett step 1e-300: overflowed count in the message"
+# A loop spanning almost no angle left the reversal-curve family empty (segfault).
+printf 'angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n0,0,0\n1e-10,1,0.5\n2e-10,2,2\n' > "$dir/tinyloop.csv"
+expect_error "loop spanning no angle" "too short for a grid" --joint "$dir/tinyloop.csv" --input "$dir/motion.csv"
+# A node spacing far larger than the range (segfault): one cell, a valid model.
+"$tool" --joint elbow --node-spacing 1e300 --input "$dir/motion.csv" --output "$dir/coarse.csv" || fail "node spacing 1e300"
+[[ "$(wc -l < "$dir/coarse.csv")" -eq 7 ]] || fail "node spacing 1e300: one row per input row"
+# A data row starting with '#' was dropped as a comment: fewer output rows than input rows.
+printf '# provenance\nangle_deg\n35\n#50\n60\n' > "$dir/hashrow.csv"
+expect_error "row starting with #" "hashrow.csv:4.*'#50' is not a number" --joint elbow --input "$dir/hashrow.csv"
+# A byte-order mark (spreadsheets write one) hid the column: "missing column 'angle_deg'".
+printf '\xEF\xBB\xBFangle_deg\n35\n60\n' > "$dir/bom.csv"
+"$tool" --joint elbow --input "$dir/bom.csv" --output "$dir/bom_out.csv" || fail "input with a byte-order mark"
+# A 10 MB bad field was echoed whole in the error line.
+{ printf 'angle_deg\n'; head -c 10000000 /dev/zero | tr '\0' x; printf '\n'; } > "$dir/bigfield.csv"
+expect_error "10 MB bad field" "bigfield.csv:2.*10000000 bytes.*not a number" --joint elbow --input "$dir/bigfield.csv"
+[[ "$(wc -c < "$dir/stderr")" -lt 400 ]] || fail "10 MB bad field: the error line has $(wc -c < "$dir/stderr") bytes"
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

@@ -76,7 +76,8 @@ public:
 
   // The bundled astronaut (models/astronaut/astronaut.urdf and its side files).
   static std::unique_ptr<HumanModel> makeAstronaut(const AstronautOptions& options = {});
-  // models/ folder: $EMUSIM_MODELS_DIR if set, else the source tree's, else the installed one.
+  // models/ folder: emusim::modelsDirectory() (ModelFiles.h: $EMUSIM_MODELS_DIR if set and not
+  // empty, else the installed one, else the source tree's); throws if it has no astronaut.
   static std::string findModelsDir();
 
   const UrdfDescription& getDescription() const { return description_; }

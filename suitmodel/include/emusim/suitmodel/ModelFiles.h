@@ -1,5 +1,6 @@
 #pragma once
-// Where emusim finds its data files (models/...): $EMUSIM_MODELS_DIR if set, else the
+// Where emusim finds its data files (models/...): $EMUSIM_MODELS_DIR if set and not empty (an
+// empty value counts as unset, for the astronaut too: HumanModel::findModelsDir), else the
 // installed share/emusim/models, else the source tree the library was built from.
 #include <string>
 
