@@ -34,6 +34,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tasks/CMakeLists.txt AND TARGET emusim::ta
   add_subdirectory(tasks)
 endif()
 add_subdirectory(hardening)
+add_subdirectory(fuzz)
 if(EMUSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -15,6 +15,10 @@ add_test(NAME foundation.install_tree_consumer_builds_and_runs
     -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/test/consumer
     -DCONSUMER_BINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    # The consumer is built like the suite (compiler and flags, e.g. the sanitizer lane's).
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(foundation.install_tree_consumer_builds_and_runs
   PROPERTIES RUN_SERIAL TRUE)
