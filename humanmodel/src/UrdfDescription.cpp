@@ -125,6 +125,49 @@ std::string readWholeFile(const std::string& path) {
   return text.str();
 }
 
+// Rejects a joint cycle from the XML, before urdfdom builds its tree: urdfdom links parents
+// to children by shared_ptr as it goes, so a cycle followed by any later error leaks a ring
+// that the caller never sees (urdfdom returns no model). Names the cycle, parent to child.
+void rejectJointCycles(const TiXmlElement* robot, const std::string& source) {
+  if (!robot) return;
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child -> (parent, joint)
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const TiXmlElement* p = e->FirstChildElement("parent");
+    const TiXmlElement* c = e->FirstChildElement("child");
+    const char* name = e->Attribute("name");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (name && parent && child) parentOf.emplace(child, std::make_pair(parent, name));
+  }
+  std::map<std::string, int> state;  // 1: on the path being followed, 2: leads to no cycle
+  for (const auto& start : parentOf) {
+    std::vector<std::string> path;
+    std::string cur = start.first;
+    while (true) {
+      int& st = state[cur];
+      if (st == 2) break;
+      if (st == 1) {
+        std::vector<std::string> loop(std::find(path.begin(), path.end(), cur), path.end());
+        std::reverse(loop.begin(), loop.end());  // parent -> child order
+        std::string cycle;
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+          const std::string& next = loop[(i + 1) % loop.size()];
+          cycle += printable(loop[i]) + " -(" + printable(parentOf.at(next).second) + ")-> ";
+        }
+        cycle += printable(loop.front());
+        throw Error(source + ": the joints form a cycle through " + cycle +
+                    "; URDF must be a tree (declare loop closures in a separate file)");
+      }
+      st = 1;
+      path.push_back(cur);
+      const auto it = parentOf.find(cur);
+      if (it == parentOf.end()) break;
+      cur = it->second.first;
+    }
+    for (const std::string& l : path) state[l] = 2;
+  }
+}
+
 }  // namespace
 
 const char* toString(UrdfJointType type) {
@@ -145,6 +188,18 @@ UrdfDescription UrdfDescription::readFile(const std::string& path) {
 
 UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {
   checkXmlBounds(xml, sourceName);  // before TinyXML's recursive parser (in urdfdom) sees it
+  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
+  // position in the file instead, so coordinates come out in the order the author wrote them.
+  std::map<std::string, std::size_t> fileOrder;
+  {
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    rejectJointCycles(doc.RootElement(), sourceName);
+    if (const TiXmlElement* robot = doc.RootElement())
+      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+           e = e->NextSiblingElement("joint"))
+        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
+  }
   urdf::ModelInterfaceSharedPtr model;
   const LinkRingBreaker ringBreaker{model};
   CapturingOutputHandler capture;
@@ -180,17 +235,6 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
   if (!model->getRoot()) throw Error(sourceName + ": URDF has no root link");
   d.rootLink_ = model->getRoot()->name;
 
-  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
-  // position in the file instead, so coordinates come out in the order the author wrote them.
-  std::map<std::string, std::size_t> fileOrder;
-  {
-    TiXmlDocument doc;
-    doc.Parse(xml.c_str());
-    if (const TiXmlElement* robot = doc.RootElement())
-      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
-           e = e->NextSiblingElement("joint"))
-        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
-  }
   auto rank = [&](const std::string& joint) {
     auto it = fileOrder.find(joint);
     return it == fileOrder.end() ? fileOrder.size() : it->second;
@@ -214,38 +258,11 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
 
-  // Every link has at most one parent (urdfdom checks), so links not reachable from the root
-  // hang on a joint cycle. Follow parents from one of them to name the cycle.
-  if (reached.size() != model->links_.size()) {
-    std::string start;
-    for (const auto& kv : model->links_)
-      if (!reached.count(kv.first)) { start = kv.first; break; }
-    std::vector<std::string> path;
-    std::map<std::string, std::size_t> seen;
-    std::string cur = start;
-    while (!seen.count(cur)) {
-      seen[cur] = path.size();
-      path.push_back(cur);
-      const auto link = model->getLink(cur);
-      if (!link || !link->parent_joint) break;
-      cur = link->parent_joint->parent_link_name;
-    }
-    std::string cycle;
-    if (seen.count(cur)) {
-      std::vector<std::string> loop(path.begin() + static_cast<long>(seen[cur]), path.end());
-      std::reverse(loop.begin(), loop.end());
-      // loop is in parent -> child order; loop[i+1]'s parent joint connects loop[i] to it.
-      for (std::size_t i = 0; i < loop.size(); ++i) {
-        const std::string& next = loop[(i + 1) % loop.size()];
-        cycle += loop[i] + " -(" + model->getLink(next)->parent_joint->name + ")-> ";
-      }
-      cycle += loop.front();
-    }
-    throw Error(sourceName + ": the joints form a cycle" +
-                (cycle.empty() ? std::string() : " through " + cycle) +
-                "; URDF must be a tree (declare loop closures in a separate file); link '" +
-                start + "' is not reachable from the root link '" + d.rootLink_ + "'");
-  }
+  // Every link has at most one parent (urdfdom checks) and rejectJointCycles found no cycle, so
+  // every link is reachable from the root; anything else is a urdfdom tree we do not understand.
+  if (reached.size() != model->links_.size())
+    throw Error(sourceName + ": " + std::to_string(model->links_.size() - reached.size()) +
+                " link(s) are not reachable from the root link '" + d.rootLink_ + "'; URDF must be a tree");
 
   for (const auto& link : order) {
     UrdfLink l;
