@@ -125,9 +125,10 @@ std::string readWholeFile(const std::string& path) {
   return text.str();
 }
 
-// Rejects a joint cycle from the XML, before urdfdom builds its tree: urdfdom links parents
-// to children by shared_ptr as it goes, so a cycle followed by any later error leaks a ring
-// that the caller never sees (urdfdom returns no model). Names the cycle, parent to child.
+// Rejects a link with two parent joints and a joint cycle from the XML, before urdfdom builds
+// its tree: urdfdom links parents to children by shared_ptr as it goes, so a cycle followed by
+// any later error leaks a ring that the caller never sees (urdfdom returns no model). Names
+// the cycle, parent to child.
 void rejectJointCycles(const TiXmlElement* robot, const std::string& source) {
   if (!robot) return;
   std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child -> (parent, joint)
@@ -137,7 +138,11 @@ void rejectJointCycles(const TiXmlElement* robot, const std::string& source) {
     const char* name = e->Attribute("name");
     const char* parent = p ? p->Attribute("link") : nullptr;
     const char* child = c ? c->Attribute("link") : nullptr;
-    if (name && parent && child) parentOf.emplace(child, std::make_pair(parent, name));
+    if (!name || !parent || !child) continue;  // urdfdom names what is missing
+    const auto [it, isNew] = parentOf.emplace(child, std::make_pair(parent, name));
+    if (!isNew)  // a tree link has one parent joint; urdfdom would take the last one silently
+      throw Error(source + ": link '" + printable(child) + "' is the child of two joints, '" +
+                  printable(it->second.second) + "' and '" + printable(name) + "'; URDF must be a tree");
   }
   std::map<std::string, int> state;  // 1: on the path being followed, 2: leads to no cycle
   for (const auto& start : parentOf) {

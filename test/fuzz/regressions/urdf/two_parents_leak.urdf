@@ -1,0 +1,4 @@
+<robot name="r"><link name="base"/><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><link name="b"/>
+<joint name="ba" type="fixed"><parent link="base"/><child link="a"/></joint>
+<joint name="aa" type="fixed"><parent link="a"/><child link="a"/></joint>
+<joint name="bb" type="fixed"><parent link="b"/><child link="b"/></joint></robot>
