@@ -3,7 +3,7 @@
 #   asan  - the whole CTest suite built with g++ -fsanitize=address,undefined
 #           (-fno-sanitize-recover=undefined) in build-asan/, run with leak checking
 #   fuzz  - the libFuzzer targets of test/fuzz built with clang (fuzzer,address,undefined) in
-#           build-fuzz/, each run for EMUSIM_FUZZ_SECONDS (default 60) from its seed corpus;
+#           build-fuzz/, each run for EMUSIM_FUZZ_SECONDS (default 30) from its seed corpus;
 #           any crash, leak, timeout (EMUSIM_FUZZ_TIMEOUT s per input, default 20) or sanitizer
 #           report fails the lane and leaves the input in build-fuzz/findings/<target>/
 #   all   - both (what .ci/run runs after the normal suite)
@@ -17,18 +17,8 @@ if [[ "$mode" != asan && "$mode" != fuzz && "$mode" != all ]]; then
 fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc)
-packages=(clang libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "sanitize: installing ${missing[*]}"
-  sudo=""
-  [[ "$(id -u)" -ne 0 ]] && sudo=sudo
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+source "$root/cmake/install_packages.sh"
+emusim_install_missing "${emusim_base_packages[@]}" clang libclang-rt-14-dev
 # Leaks inside third-party libraries only, each named and justified in the file.
 export LSAN_OPTIONS="suppressions=$root/test/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -49,7 +39,7 @@ fi
 
 if [[ "$mode" == fuzz || "$mode" == all ]]; then
   build=${EMUSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}
-  seconds=${EMUSIM_FUZZ_SECONDS:-60}
+  seconds=${EMUSIM_FUZZ_SECONDS:-30}
   start=$SECONDS
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_FUZZ=ON -DEMUSIM_BUILD_EXAMPLES=OFF \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" \

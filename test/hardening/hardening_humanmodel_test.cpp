@@ -8,6 +8,7 @@
 #include "emusim/suitmodel/ModelFiles.h"
 
 #include "../suitmodel/test_support.h"
+#include "HardeningSupport.h"
 
 #include <catch2/catch.hpp>
 
@@ -17,18 +18,10 @@
 #include <string>
 
 using namespace emusim;
+using emusim::test::messageOf;
 using emusim::test::TempFile;
 
 namespace {
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no emusim::Error)";
-}
 
 const char* kInertia = R"(<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>)";
 

@@ -10,6 +10,7 @@
 #include "emusim/suitmodel/Units.h"
 
 #include "../suitmodel/test_support.h"
+#include "HardeningSupport.h"
 
 #include <catch2/catch.hpp>
 
@@ -18,18 +19,10 @@
 #include <string>
 
 using namespace emusim;
+using emusim::test::messageOf;
 using emusim::test::TempFile;
 
 namespace {
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no emusim::Error)";
-}
 
 // A major loop from 0 to max_deg: increasing 0 -> 5 -> 10 N m, decreasing 0 -> 3 -> 10 N m.
 std::string loopCsv(double max_deg) {
