@@ -1,6 +1,7 @@
 // Hardening regressions of the astronaut loaders (issue 10): URDF, .sto/.mot, kinematics,
 // model lookup. Each test failed (crashed, hung or asserted) on the code before the fix.
 #include "emusim/Error.h"
+#include "emusim/humanmodel/EmuMassProperties.h"
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/KinematicsTable.h"
 #include "emusim/humanmodel/StorageTable.h"
@@ -50,6 +51,15 @@ TEST_CASE("Hardening: a URDF nested tens of thousands of elements deep is reject
   // Comments, quoted '>' and self-closing elements do not count as depth.
   const std::string ok = "<robot name='r'><!-- <a><a><a> --><link name='base' x='>'/></robot>";
   CHECK(UrdfDescription::parse(ok, "ok.urdf").links().size() == 1);
+}
+
+TEST_CASE("Hardening: an astronaut side file nested tens of thousands deep is rejected before parsing", "[hardening]") {
+  // The side files (EMU mass, passive joints, loop closures, posture) are read by TinyXML too.
+  std::string deep = "<emu_mass_properties total_mass_kg='1'>";
+  for (int i = 0; i < 100000; ++i) deep += "<component>";
+  const TempFile file("deep_emu.xml", deep);
+  CHECK_THAT(messageOf([&] { EmuMassProperties::readFile(file.path()); }),
+             Catch::Contains("deep_emu.xml") && Catch::Contains("nest more than"));
 }
 
 TEST_CASE("Hardening: an unparsable mass or inertia that urdfdom reports is fatal, naming the link", "[hardening]") {
