@@ -144,3 +144,12 @@ TEST_CASE("Hardening: a huge bad field is not echoed whole", "[hardening]") {
   CHECK_THAT(m, Catch::Contains("big.csv:2") && Catch::Contains("not a number") && Catch::Contains("10485760 bytes"));
   CHECK(m.size() < 300);
 }
+
+TEST_CASE("Hardening: echoed input shows invisible bytes and is cut on a character boundary", "[hardening]") {
+  CHECK(printable("\xEF\xBB\xBF" "x\tq") == "\\xEF\\xBB\\xBFx\\x09q");
+  CHECK(printable("angle_deg") == "angle_deg");
+  std::string degrees;
+  for (int i = 0; i < 50; ++i) degrees += "\xC2\xB0";  // 100 bytes of degree signs
+  const std::string cut = printable("a" + degrees);   // a cut at byte 80 would split one
+  CHECK(cut == "a" + degrees.substr(0, 78) + "... (101 bytes)");
+}

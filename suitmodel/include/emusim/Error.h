@@ -31,7 +31,11 @@ inline std::string printable(const std::string& text, std::size_t maxBytes = 80)
       }
       i += n - 1;
     } else {
-      out += text[i];
+      // A UTF-8 sequence is kept whole, so a cut never splits a character.
+      const std::size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+      if (n > 1 && out.size() + n > maxBytes) break;
+      out.append(text, i, n);
+      i += n - 1;
     }
   }
   if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
