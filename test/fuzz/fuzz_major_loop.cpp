@@ -4,17 +4,26 @@
 #include "emusim/suitmodel/MajorLoop.h"
 #include "emusim/suitmodel/PreisachModel.h"
 
+#include <algorithm>
+#include <memory>
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = emusim::fuzz::scratchFile(data, size, "loop.csv");
-  for (auto construction : {emusim::FamilyConstruction::PowerLaw, emusim::FamilyConstruction::ThesisAppendixA}) {
-    emusim::fuzz::expectCleanRejection([&] {
-      emusim::FamilyOptions family;
-      family.construction = construction;
-      const emusim::PreisachModel m = emusim::PreisachModel::fromMajorLoopFile(path, family);
-      const double lo = m.surface().minAngle_rad(), hi = m.surface().maxAngle_rad();
-      emusim::PreisachHistory h = m.makeHistory(emusim::InitialBranch::Ascending, lo);
-      for (double s : {0.5, 0.2, 0.9, 0.4, 1.0, 0.0}) (void)m.advance(h, lo + s * (hi - lo));
-    });
-  }
+  emusim::fuzz::expectCleanRejection([&] {
+    const emusim::MajorLoop loop = emusim::MajorLoop::fromCsvFile(path);
+    for (auto construction : {emusim::FamilyConstruction::PowerLaw, emusim::FamilyConstruction::ThesisAppendixA}) {
+      emusim::fuzz::expectCleanRejection([&] {
+        emusim::FamilyOptions family;
+        family.construction = construction;
+        emusim::SurfaceOptions surface;
+        surface.nodeSpacing_deg = emusim::fuzz::cappedSpacing_deg(loop.minAngle_rad(), loop.maxAngle_rad());
+        family.curveSpacing_deg = surface.nodeSpacing_deg;
+        const emusim::PreisachModel m(std::make_shared<const emusim::EverettSurface>(emusim::EverettSurface::fromFamily(
+                                          emusim::TransitionFamily::generate(loop, family), surface)),
+                                      emusim::HistoryOptions{});
+        emusim::fuzz::trace(m);
+      });
+    }
+  });
   return 0;
 }

@@ -3,17 +3,23 @@
 #include "FuzzSupport.h"
 #include "emusim/suitmodel/PreisachModel.h"
 
+#include <memory>
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = emusim::fuzz::scratchFile(data, size, "curves.csv");
-  for (auto interpolation : {emusim::SurfaceInterpolation::Bilinear, emusim::SurfaceInterpolation::SmoothMonotone}) {
-    emusim::fuzz::expectCleanRejection([&] {
-      emusim::SurfaceOptions surface;
-      surface.interpolation = interpolation;
-      const emusim::PreisachModel m = emusim::PreisachModel::fromReversalCurveFile(path, surface);
-      const double lo = m.surface().minAngle_rad(), hi = m.surface().maxAngle_rad();
-      emusim::PreisachHistory h = m.makeHistory(emusim::InitialBranch::Descending, hi);
-      for (double s : {0.3, 0.8, 0.1, 1.0}) (void)m.advance(h, lo + s * (hi - lo));
-    });
-  }
+  emusim::fuzz::expectCleanRejection([&] {
+    const emusim::TransitionFamily family = emusim::TransitionFamily::fromCsvFile(path);
+    for (auto interpolation : {emusim::SurfaceInterpolation::Bilinear, emusim::SurfaceInterpolation::SmoothMonotone}) {
+      emusim::fuzz::expectCleanRejection([&] {
+        emusim::SurfaceOptions surface;
+        surface.interpolation = interpolation;
+        surface.nodeSpacing_deg = emusim::fuzz::cappedSpacing_deg(family.minAngle_rad(), family.maxAngle_rad());
+        const emusim::PreisachModel m(
+            std::make_shared<const emusim::EverettSurface>(emusim::EverettSurface::fromFamily(family, surface)),
+            emusim::HistoryOptions{});
+        emusim::fuzz::trace(m);
+      });
+    }
+  });
   return 0;
 }
