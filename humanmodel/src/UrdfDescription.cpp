@@ -1,6 +1,7 @@
 #include "emusim/humanmodel/UrdfDescription.h"
 
 #include "emusim/Error.h"
+#include "XmlBounds.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -17,6 +18,8 @@
 
 namespace emusim {
 
+using detail::checkXmlBounds;
+
 namespace {
 
 // Collects urdfdom's console_bridge messages during one parse, so that the reason for a
@@ -25,8 +28,25 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
   }
   std::vector<std::string> messages;
+  // urdfdom reports some errors and goes on: an unparsable <mass> or <inertia> value drops that
+  // link's inertial and the model still "parses". Every one of them is fatal here.
+  std::vector<std::string> errors;
+};
+
+// urdfdom's links hold their children by shared_ptr; a joint cycle makes a ring of them that
+// would never be freed. Cutting the child lists when the parse is done frees every link.
+struct LinkRingBreaker {
+  urdf::ModelInterfaceSharedPtr& model;
+  ~LinkRingBreaker() {
+    if (!model) return;
+    for (auto& kv : model->links_) {
+      kv.second->child_links.clear();
+      kv.second->child_joints.clear();
+    }
+  }
 };
 
 std::mutex& parseMutex() {
@@ -93,10 +113,64 @@ void checkInertial(const UrdfLink& link, const std::string& source) {
 std::string readWholeFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the URDF file for reading");
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size > static_cast<std::streamoff>(detail::kMaxXmlBytes))
+    throw Error(path + ": the URDF file has " + std::to_string(static_cast<long long>(size)) + " bytes, more than the " +
+                std::to_string(detail::kMaxXmlBytes) + " accepted");
+  in.seekg(0, std::ios::beg);
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path + ": error while reading the URDF file");
   return text.str();
+}
+
+// Rejects a link with two parent joints and a joint cycle from the XML, before urdfdom builds
+// its tree: urdfdom links parents to children by shared_ptr as it goes, so a cycle followed by
+// any later error leaks a ring that the caller never sees (urdfdom returns no model). Names
+// the cycle, parent to child.
+void rejectJointCycles(const TiXmlElement* robot, const std::string& source) {
+  if (!robot) return;
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child -> (parent, joint)
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const TiXmlElement* p = e->FirstChildElement("parent");
+    const TiXmlElement* c = e->FirstChildElement("child");
+    const char* name = e->Attribute("name");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (!name || !parent || !child) continue;  // urdfdom names what is missing
+    const auto [it, isNew] = parentOf.emplace(child, std::make_pair(parent, name));
+    if (!isNew)  // a tree link has one parent joint; urdfdom would take the last one silently
+      throw Error(source + ": link '" + printable(child) + "' is the child of two joints, '" +
+                  printable(it->second.second) + "' and '" + printable(name) + "'; URDF must be a tree");
+  }
+  std::map<std::string, int> state;  // 1: on the path being followed, 2: leads to no cycle
+  for (const auto& start : parentOf) {
+    std::vector<std::string> path;
+    std::string cur = start.first;
+    while (true) {
+      int& st = state[cur];
+      if (st == 2) break;
+      if (st == 1) {
+        std::vector<std::string> loop(std::find(path.begin(), path.end(), cur), path.end());
+        std::reverse(loop.begin(), loop.end());  // parent -> child order
+        std::string cycle;
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+          const std::string& next = loop[(i + 1) % loop.size()];
+          cycle += printable(loop[i]) + " -(" + printable(parentOf.at(next).second) + ")-> ";
+        }
+        cycle += printable(loop.front());
+        throw Error(source + ": the joints form a cycle through " + cycle +
+                    "; URDF must be a tree (declare loop closures in a separate file)");
+      }
+      st = 1;
+      path.push_back(cur);
+      const auto it = parentOf.find(cur);
+      if (it == parentOf.end()) break;
+      cur = it->second.first;
+    }
+    for (const std::string& l : path) state[l] = 2;
+  }
 }
 
 }  // namespace
@@ -118,7 +192,21 @@ UrdfDescription UrdfDescription::readFile(const std::string& path) {
 }
 
 UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {
+  checkXmlBounds(xml, sourceName);  // before TinyXML's recursive parser (in urdfdom) sees it
+  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
+  // position in the file instead, so coordinates come out in the order the author wrote them.
+  std::map<std::string, std::size_t> fileOrder;
+  {
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    rejectJointCycles(doc.RootElement(), sourceName);
+    if (const TiXmlElement* robot = doc.RootElement())
+      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+           e = e->NextSiblingElement("joint"))
+        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
+  }
   urdf::ModelInterfaceSharedPtr model;
+  const LinkRingBreaker ringBreaker{model};
   CapturingOutputHandler capture;
   {
     std::lock_guard<std::mutex> lock(parseMutex());
@@ -140,6 +228,11 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     if (why.empty()) why = "not a valid URDF document";
     throw Error(sourceName + ": URDF rejected by urdfdom: " + why);
   }
+  if (!capture.errors.empty()) {
+    std::string why;
+    for (const std::string& m : capture.errors) why += (why.empty() ? "" : "; ") + m;
+    throw Error(sourceName + ": URDF rejected: urdfdom reports " + printable(why, 400));
+  }
 
   UrdfDescription d;
   d.sourceName_ = sourceName;
@@ -147,17 +240,6 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
   if (!model->getRoot()) throw Error(sourceName + ": URDF has no root link");
   d.rootLink_ = model->getRoot()->name;
 
-  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
-  // position in the file instead, so coordinates come out in the order the author wrote them.
-  std::map<std::string, std::size_t> fileOrder;
-  {
-    TiXmlDocument doc;
-    doc.Parse(xml.c_str());
-    if (const TiXmlElement* robot = doc.RootElement())
-      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
-           e = e->NextSiblingElement("joint"))
-        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
-  }
   auto rank = [&](const std::string& joint) {
     auto it = fileOrder.find(joint);
     return it == fileOrder.end() ? fileOrder.size() : it->second;
@@ -181,38 +263,11 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
 
-  // Every link has at most one parent (urdfdom checks), so links not reachable from the root
-  // hang on a joint cycle. Follow parents from one of them to name the cycle.
-  if (reached.size() != model->links_.size()) {
-    std::string start;
-    for (const auto& kv : model->links_)
-      if (!reached.count(kv.first)) { start = kv.first; break; }
-    std::vector<std::string> path;
-    std::map<std::string, std::size_t> seen;
-    std::string cur = start;
-    while (!seen.count(cur)) {
-      seen[cur] = path.size();
-      path.push_back(cur);
-      const auto link = model->getLink(cur);
-      if (!link || !link->parent_joint) break;
-      cur = link->parent_joint->parent_link_name;
-    }
-    std::string cycle;
-    if (seen.count(cur)) {
-      std::vector<std::string> loop(path.begin() + static_cast<long>(seen[cur]), path.end());
-      std::reverse(loop.begin(), loop.end());
-      // loop is in parent -> child order; loop[i+1]'s parent joint connects loop[i] to it.
-      for (std::size_t i = 0; i < loop.size(); ++i) {
-        const std::string& next = loop[(i + 1) % loop.size()];
-        cycle += loop[i] + " -(" + model->getLink(next)->parent_joint->name + ")-> ";
-      }
-      cycle += loop.front();
-    }
-    throw Error(sourceName + ": the joints form a cycle" +
-                (cycle.empty() ? std::string() : " through " + cycle) +
-                "; URDF must be a tree (declare loop closures in a separate file); link '" +
-                start + "' is not reachable from the root link '" + d.rootLink_ + "'");
-  }
+  // Every link has at most one parent (urdfdom checks) and rejectJointCycles found no cycle, so
+  // every link is reachable from the root; anything else is a urdfdom tree we do not understand.
+  if (reached.size() != model->links_.size())
+    throw Error(sourceName + ": " + std::to_string(model->links_.size() - reached.size()) +
+                " link(s) are not reachable from the root link '" + d.rootLink_ + "'; URDF must be a tree");
 
   for (const auto& link : order) {
     UrdfLink l;
