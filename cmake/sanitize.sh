@@ -33,7 +33,9 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers"
   cmake --build "$build" -j"$jobs"
-  ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
+  # The long label (the sensitivity run, about a minute normally) is left out here: its code paths
+  # are those of the study example, which this lane runs.
+  ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -LE long
   echo "sanitize: asan lane passed in $((SECONDS - start)) s"
 fi
 

@@ -8,7 +8,7 @@ if(TARGET spartan_payload)
   add_test(NAME examples.spartan_payload
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spartan_payload_example_test.sh
             $<TARGET_FILE:spartan_payload> ${CMAKE_CURRENT_BINARY_DIR}/spartan)
-  # The sensitivity run: 25 variants x 4 conditions (about a minute on 2 cores).
+  # The sensitivity run: 26 variants x 4 conditions (about 45 s on 2 cores).
   add_test(NAME examples.spartan_payload_sensitivity
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spartan_sensitivity_test.sh
             $<TARGET_FILE:spartan_payload> ${CMAKE_CURRENT_BINARY_DIR}/spartan_sensitivity)

@@ -19,11 +19,11 @@ base = {r["figure"]: r["value"] for r in rows if r["group"] == "baseline"}
 for figure, value in summary.items():
     assert base[figure] == value, (figure, base[figure], value)  # text equality: bit for bit
 variants = {(r["group"], r["change"]) for r in rows}
-assert len(variants) == 25, len(variants)  # baseline, 10 groups x 2, ankle sign, shoulder mapping, 3 diagnostics
+assert len(variants) == 26, len(variants)  # baseline, 10 groups x 2, ankle sign, shoulder mapping, 3 diagnostics
 for v in variants:
     assert sum(1 for r in rows if (r["group"], r["change"]) == v) == len(base), v
 findings = list(csv.DictReader(open(d + "/sensitivity_findings.csv")))
-assert len(findings) == 25 * 10, len(findings)
+assert len(findings) == 26 * 10, len(findings)
 PY
 report="$dir/study/report.md"
 # The robustness mark is the last column of each finding's row (the verdict column before it
