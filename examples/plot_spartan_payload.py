@@ -46,7 +46,7 @@ import sys
 # matplotlib (and numpy) are imported only once the inputs are checked (`_import_matplotlib`):
 # an input error is reported without their ~0.5 s start-up, and pyplot is never imported.
 Figure = FigureCanvasAgg = np = offset_copy = None
-DPI = 100  # 12 x 6.5 in -> 1200 x 650 px: tick labels stay legible
+DPI = 80  # 12 x 6.5 in -> 960 x 520 px: tick labels stay legible; 100 dpi costs 40 % more CPU
 PNG_OPTIONS = {"compress_level": 1}  # zlib level 1: files ~1.5x larger, encoding ~4x faster
 DECIMATE = 5  # plot every 5th sample (plus bucket extremes); 1001 samples -> ~400 points
 

@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -309,10 +310,15 @@ int run(int argc, char** argv) {
     std::printf("sensitivity: %.1f s wall\n", sens->wall_s);
   }
 
-  for (std::size_t k = 0; k < conditions.size(); ++k) {
-    const std::string folder = tmp.string() + "/" + conditions[k];
-    fs::create_directories(folder, ec);
-    emusim::writeConditionFiles(runs[k].result, folder);
+  // The condition folders are written in parallel (formatting ~1 million numbers is ~0.3 s).
+  {
+    std::vector<std::future<void>> writers;
+    for (std::size_t k = 0; k < conditions.size(); ++k) {
+      const std::string folder = tmp.string() + "/" + conditions[k];
+      fs::create_directories(folder, ec);
+      writers.push_back(std::async(std::launch::async, [&runs, k, folder] { emusim::writeConditionFiles(runs[k].result, folder); }));
+    }
+    for (std::future<void>& w : writers) w.get();  // rethrows a writer's error
   }
   std::ostringstream setup;
   setup << "Task (" << taskFile << "): " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "

@@ -51,6 +51,16 @@ std::string mm(double m) {
   return s.str();
 }
 
+// A frame count for a message: exact while it fits, else in scientific notation (a tiny
+// interval must not overflow an integer conversion).
+std::string countText(double n) {
+  if (n < 1e15) return std::to_string(std::llround(n));
+  std::ostringstream s;
+  s.precision(3);
+  s << n;
+  return s.str();
+}
+
 std::string seconds(double t) {
   std::ostringstream s;
   s.precision(6);
@@ -134,7 +144,7 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadTaskOptions& options
     // Each frame keeps about 2 kB (States' q, u, udot, torques, stick points) per condition.
     if (frames > kMaxFrames)
       throw Error("payload task: the recording interval " + seconds(options_.recordInterval_s) + " gives " +
-                  std::to_string(std::llround(frames)) + " frames over the path's " +
+                  countText(frames) + " frames over the path's " +
                   seconds(options_.path.duration_s()) + "; at most " + std::to_string(kMaxFrames) + " are allowed");
     if (std::abs(frames - std::round(frames)) > 1e-9 * std::max(1.0, frames))
       throw Error("payload task: the recording interval " + seconds(options_.recordInterval_s) +
@@ -456,7 +466,7 @@ PayloadTaskResult PayloadTranslationTask::run(const std::function<void(double)>&
   for (const HumanModel::Coordinate& c : m.getCoordinates()) humanU.push_back(c.u);
   for (int i = 0; i < payload_.getNumU(idState); ++i) payloadU.push_back(payload_.getFirstUIndex(idState) + i);
   SimTK::Vector residual;
-  SimTK::Matrix G;
+  SimTK::Matrix Gt;
   for (std::size_t f = 0; f < snaps.size(); ++f) {
     const Snapshot& rec = snaps[f];
     idState.setTime(rec.t);
@@ -465,17 +475,19 @@ PayloadTaskResult PayloadTranslationTask::run(const std::function<void(double)>&
     system.realize(idState, SimTK::Stage::Dynamics);
     const SimTK::Vector_<SimTK::SpatialVec>& fBody = m.getGravity().getBodyForces(idState);
     matter.calcResidualForceIgnoringConstraints(idState, rec.fSuit, fBody, rec.udot, residual);
-    matter.calcG(idState, G);
-    const int mc = G.nrow(), nh = static_cast<int>(humanU.size()), np = static_cast<int>(payloadU.size());
+    // G^T by columns: one multiplyByGTranspose per constraint equation (mc = 18 here), fewer
+    // operator calls than calcG's one per mobility (nu = 37).
+    matter.calcGTranspose(idState, Gt);
+    const int mc = Gt.ncol(), nh = static_cast<int>(humanU.size()), np = static_cast<int>(payloadU.size());
     Eigen::MatrixXd A(nh, mc), C(np, mc);
     Eigen::VectorXd rH(nh), rP(np);
     for (int i = 0; i < nh; ++i) {
       rH[i] = residual[humanU[i]];
-      for (int j = 0; j < mc; ++j) A(i, j) = G(j, humanU[i]);
+      for (int j = 0; j < mc; ++j) A(i, j) = Gt(humanU[i], j);
     }
     for (int i = 0; i < np; ++i) {
       rP[i] = residual[payloadU[i]];
-      for (int j = 0; j < mc; ++j) C(i, j) = G(j, payloadU[i]);
+      for (int j = 0; j < mc; ++j) C(i, j) = Gt(payloadU[i], j);
     }
     // min |rH + A l|^2  s.t.  rP + C l = 0   (KKT system, minimum-norm solution).
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(mc + np, mc + np);

@@ -78,6 +78,7 @@ expect_error "unknown option" "unknown option '--speed'" --output "$dir/bad" --s
 expect_error "repeated condition" "condition 'rigid_suited' is given twice" --output "$dir/bad" --conditions rigid_suited,rigid_suited
 expect_error "empty condition" "unknown condition ''" --output "$dir/bad" --conditions rigid_suited,
 expect_error "too many frames" "gives 1000000 frames" --output "$dir/bad" --interval 1e-5
+expect_error "tiny interval" "gives 1e+301 frames" --output "$dir/bad" --interval 1e-300
 expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir/bad" --hold 1e300
 # An output path with a quote and a space: the figures script runs without a shell.
 "$example" --output "$dir/it's a dir" --conditions rigid_unsuited > /dev/null 2> "$dir/stderr" || fail "quoted path: $(cat "$dir/stderr")"
