@@ -47,7 +47,7 @@ HIP_WIDTH_M = 0.175       # [E] distance between the hip joint centres at 1.75 m
 SHOULDER_WIDTH_M = 0.35   # [E] distance between the glenohumeral joint centres at 1.75 m
 
 # Range of motion, degrees, as (lower, upper, source). The coordinate sign conventions are in
-# README.md; sources from ../shared/notes/data-sources.md section 3.3.
+# README.md; each range names its source (AAOS, Merck).
 ROM_DEG = {
     "ankle_flexion":      (-50.0, 20.0, "[M] Merck: plantarflexion 50, dorsiflexion 20"),
     "ankle_inversion":    (-25.0, 35.0, "[M] Merck (foot): inversion 35, eversion 25"),
