@@ -10,7 +10,7 @@
 #include "emusim/suitmodel/ModelFiles.h"
 #include "emusim/suitmodel/Units.h"
 #include "emusim/suitmodel/SuitDefinition.h"
-#include "emusim/tasks/PayloadTaskRunner.h"
+#include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/SensitivityStudy.h"
 #include "emusim/tasks/StudyReport.h"
 
@@ -244,11 +244,12 @@ int run(int argc, char** argv) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   const std::string taskFile = emusim::modelFile("tasks/spartan_payload.csv");
-  emusim::PayloadTaskOptions base = emusim::PayloadTaskOptions::fromTaskFile(taskFile);
+  emusim::PayloadTaskOptions base;
+  base.payload = emusim::PayloadParameters::fromTaskFile(taskFile);
   base.recordInterval_s = interval;
   base.hold_s = hold;
   base.equilibriumStart = !thesisStart;
-  std::cout << "Spartan payload study: " << base.path.description() << ", payload " << base.payloadMass_kg << " kg\n";
+  std::cout << "Spartan payload study: " << base.payload.path.description() << ", payload " << base.payload.mass_kg << " kg\n";
   // Everything goes into a temporary folder beside DIR, moved into place when complete.
   namespace fs = std::filesystem;
   const fs::path target = studyPath(dir);
@@ -274,11 +275,15 @@ int run(int argc, char** argv) {
     plotter = std::make_unique<PlotProcess>(script, tmp.string());
   }
   std::vector<emusim::PayloadTaskOptions> options;
-  for (const std::string& c : conditions) options.push_back(emusim::conditionOptions(base, c));
+  std::vector<emusim::TaskJob> jobList;
+  for (const std::string& c : conditions) {
+    options.push_back(base.withCondition(c));
+    jobList.push_back({options.back().makeTask(), options.back()});
+  }
   const auto phase0 = std::chrono::steady_clock::now();
-  std::vector<emusim::PayloadRun> runs =
-      emusim::runPayloadTasks(options, jobs, replay, [&](std::size_t k, const emusim::PayloadRun& run) {
-        const emusim::PayloadTaskResult& r = run.result;
+  std::vector<emusim::TaskRun> runs =
+      emusim::runTasks(jobList, jobs, replay, [&](std::size_t k, const emusim::TaskRun& run) {
+        const emusim::TaskResult& r = run.result;
         std::printf("  %-20s done: scene %.2f s (%d equilibrium iterations), %d integrator steps, simulation %.2f s, "
                     "inverse dynamics %.2f s%s\n",
                     conditions[k].c_str(), r.sceneWall_s, r.equilibriumIterations, r.integratorSteps, r.simulationWall_s,
@@ -292,8 +297,7 @@ int run(int argc, char** argv) {
   double simulation_s = 0, id_s = 0, replay_s = 0;
   for (std::size_t k = 0; k < conditions.size(); ++k) {
     const emusim::PayloadTaskOptions& o = options[k];
-    outcomes.push_back(emusim::makeConditionOutcome(runs[k].result, o.lowerBody == emusim::LowerBody::Rigid ? "rigid" : "compliant",
-                                                    o.suited ? "suited" : "unsuited"));
+    outcomes.push_back(emusim::makeConditionOutcome(runs[k].result, o.condition.lowerBodyName(), o.condition.suitName()));
     outcomes.back().replayMaxAngleError_deg = runs[k].replayMaxAngleError_deg;
     simulation_s += runs[k].result.simulationWall_s;
     id_s += runs[k].result.inverseDynamicsWall_s;
@@ -321,8 +325,8 @@ int run(int argc, char** argv) {
     for (std::future<void>& w : writers) w.get();  // rethrows a writer's error
   }
   std::ostringstream setup;
-  setup << "Task (" << taskFile << "): " << base.path.description() << "; payload " << base.payloadMass_kg << " kg, uniform box "
-        << base.payloadSize_m[0] << " x " << base.payloadSize_m[1] << " x " << base.payloadSize_m[2]
+  setup << "Task (" << taskFile << "): " << base.payload.path.description() << "; payload " << base.payload.mass_kg << " kg, uniform box "
+        << base.payload.size_m[0] << " x " << base.payload.size_m[1] << " x " << base.payload.size_m[2]
         << " m [E], welded to both hand centres of mass; feet in the foot restraint; zero gravity. States recorded every "
         << interval << " s; the pull starts "
         << (thesisStart ? std::string("from the thesis's initial posture at rest (--thesis-start)")

@@ -1,20 +1,35 @@
-# emusim::tasks: task drivers on the astronaut (suited or unsuited).
+# emusim::tasks: the task framework (scene builder, task interface, generic runner, constrained
+# inverse dynamics, task files) and the tasks shipped with it, on the astronaut (suited or not);
+# the Spartan study's report on top.
 emusim_add_library(tasks
   SOURCES
     src/Astronaut.cpp
+    src/ConstrainedInverseDynamicsSolver.cpp
+    src/FrameStepper.cpp
+    src/HandwheelTask.cpp
     src/JointWork.cpp
     src/ModelScaling.cpp
+    src/ModuleExtractionTask.cpp
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
-    src/PayloadTaskRunner.cpp
     src/PayloadTranslationTask.cpp
+    src/SceneBuilder.cpp
+    src/SceneFinalize.cpp
     src/SensitivityStudy.cpp
     src/StaticEquilibrium.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp
+    src/TabulatedJointTorques.cpp
+    src/TaskBatch.cpp
+    src/TaskCondition.cpp
+    src/TaskDefinition.cpp
+    src/TaskFile.cpp
+    src/TaskInverseDynamics.cpp
+    src/TaskOptions.cpp
+    src/TaskRunner.cpp
   DEPENDS emusim::humanmodel emusim::suitjoint
   SIMBODY)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(emusim_tasks PRIVATE Eigen3::Eigen)
 find_package(Threads REQUIRED)
-target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # PayloadTaskRunner's thread pool
+target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # TaskBatch's thread pool

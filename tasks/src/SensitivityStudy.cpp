@@ -2,7 +2,7 @@
 
 #include "emusim/Error.h"
 #include "emusim/suitmodel/FileOutput.h"
-#include "emusim/tasks/PayloadTaskRunner.h"
+#include "emusim/tasks/TaskBatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,8 +50,8 @@ std::vector<SensitivityVariant> standardSensitivityVariants(double fraction) {
       {"ankle suit stiffness", [](PayloadTaskOptions& o, double f) { o.scaling.suitLoopAmplitude["ankle"] = f; }, false},
       {"suit damping c", [](PayloadTaskOptions& o, double f) { o.scaling.suitDamping *= f; }, false},
       {"arm passive biases", [](PayloadTaskOptions& o, double f) { o.scaling.armBias *= f; }, true},
-      {"payload rotational inertia (box size)", [](PayloadTaskOptions& o, double f) { o.payloadInertiaScale *= f; }, true},
-      {"payload mass", [](PayloadTaskOptions& o, double f) { o.payloadMass_kg *= f; }, true},
+      {"payload rotational inertia (box size)", [](PayloadTaskOptions& o, double f) { o.payload.inertiaScale *= f; }, true},
+      {"payload mass", [](PayloadTaskOptions& o, double f) { o.payload.mass_kg *= f; }, true},
   };
   for (const Group& g : groups)
     for (double sign : {-1.0, 1.0}) {
@@ -102,27 +102,28 @@ SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs,
   std::vector<std::size_t> runOf;  // (variant, condition) -> index into toRun
   for (std::size_t v = 0; v < variants.size(); ++v)
     for (std::size_t c = 0; c < nc; ++c) {
-      PayloadTaskOptions o = conditionOptions(base, studyConditions()[c]);
+      PayloadTaskOptions o = base.withCondition(studyConditions()[c]);
       variants[v].apply(o);
       all.push_back(o);
-      if (v > 0 && !o.suited && !variants[v].affectsUnsuited) {
+      if (v > 0 && !o.condition.suited && !variants[v].affectsUnsuited) {
         runOf.push_back(runOf[c]);
       } else {
         runOf.push_back(toRun.size());
         toRun.push_back(std::move(o));
       }
     }
-  const std::vector<PayloadRun> runs = runPayloadTasks(toRun, jobs);
+  std::vector<TaskJob> jobList;
+  for (const PayloadTaskOptions& o : toRun) jobList.push_back({o.makeTask(), o});
+  const std::vector<TaskRun> runs = runTasks(jobList, jobs);
   summary.runCount = runs.size();
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    auto results = std::make_shared<std::vector<PayloadTaskResult>>();
+    auto results = std::make_shared<std::vector<TaskResult>>();
     for (std::size_t c = 0; c < nc; ++c) results->push_back(runs[runOf[v * nc + c]].result);
     SensitivityRun run;
     run.variant = variants[v];
     for (std::size_t c = 0; c < nc; ++c) {
       const PayloadTaskOptions& o = all[v * nc + c];
-      run.outcomes.push_back(makeConditionOutcome((*results)[c], o.lowerBody == LowerBody::Rigid ? "rigid" : "compliant",
-                                                  o.suited ? "suited" : "unsuited"));
+      run.outcomes.push_back(makeConditionOutcome((*results)[c], o.condition.lowerBodyName(), o.condition.suitName()));
     }
     run.results = results;
     for (const ConditionOutcome& c : run.outcomes) {

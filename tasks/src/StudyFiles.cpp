@@ -18,13 +18,13 @@ const std::vector<ReportedJoint>& reportedJoints() {
   return joints;
 }
 
-std::size_t coordinateIndex(const PayloadTaskResult& r, const std::string& coordinate) {
+std::size_t coordinateIndex(const TaskResult& r, const std::string& coordinate) {
   const auto it = std::find(r.coordinates.begin(), r.coordinates.end(), coordinate);
   if (it == r.coordinates.end()) throw Error("payload study: the model has no coordinate '" + coordinate + "'");
   return static_cast<std::size_t>(it - r.coordinates.begin());
 }
 
-std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& r, const std::string& lowerBody,
+std::vector<JointSummary> summarizeJoints(const TaskResult& r, const std::string& lowerBody,
                                           const std::string& suit) {
   std::vector<JointSummary> rows;
   for (const ReportedJoint& j : reportedJoints()) {
@@ -52,7 +52,7 @@ std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& r, const std:
 
 namespace {
 
-StorageTable storage(const PayloadTaskResult& r, const std::string& name, bool degrees, const std::string& suffix,
+StorageTable storage(const TaskResult& r, const std::string& name, bool degrees, const std::string& suffix,
                      const std::vector<std::vector<double>>& values, double scale, const std::string& note) {
   StorageTable t;
   t.name = name;
@@ -71,7 +71,7 @@ StorageTable storage(const PayloadTaskResult& r, const std::string& name, bool d
 
 }  // namespace
 
-void writeConditionFiles(const PayloadTaskResult& r, const std::string& folder) {
+void writeConditionFiles(const TaskResult& r, const std::string& folder) {
   storage(r, "Coordinates", true, "", r.q_rad, kDegPerRad, "Units are S.I. units (second, meters, Newtons, ...); angles are in degrees.")
       .writeFile(folder + "/coordinates.mot");
   storage(r, "Inverse Dynamics", false, "_moment", r.jointTorque_Nm, 1.0,
@@ -98,18 +98,18 @@ void writeConditionFiles(const PayloadTaskResult& r, const std::string& folder) 
   writeFileAtomically(folder + "/cumulative_work.csv", work);
 
   std::string stick = "time_s";
-  for (const std::string& p : r.stickPointNames) stick += "," + p + "_x_m," + p + "_y_m," + p + "_z_m";
+  for (const std::string& p : r.pointNames) stick += "," + p + "_x_m," + p + "_y_m," + p + "_z_m";
   stick += "\n";
   for (std::size_t f = 0; f < r.time_s.size(); ++f) {
     stick += formatFullPrecision(r.time_s[f]);
-    for (double v : r.stickPoints_m[f]) stick += "," + formatFullPrecision(v);
+    for (double v : r.points_m[f]) stick += "," + formatFullPrecision(v);
     stick += "\n";
   }
   writeFileAtomically(folder + "/stick_points.csv", stick);
   if (!r.suitJoints.empty()) writeFileAtomically(folder + "/suit_joints.csv", suitJointsCsv(r));
 }
 
-std::string suitJointsCsv(const PayloadTaskResult& r) {
+std::string suitJointsCsv(const TaskResult& r) {
   if (r.suitJoints.empty()) return "";
   std::string s =
       "# The suit joints' own share, condition " + r.condition +

@@ -47,7 +47,7 @@ std::size_t frameNear(const std::vector<double>& times, double t) {
 }
 
 // Integral of c * thetadot^2 dt of one suit joint (trapezoidal over the frames).
-double dampingWork_J(const PayloadTaskResult& r, std::size_t j) {
+double dampingWork_J(const TaskResult& r, std::size_t j) {
   double w = 0;
   for (std::size_t f = 1; f < r.time_s.size(); ++f) {
     const double p0 = r.suitDampingTorque_Nm[f - 1][j] * r.suitAngleRate_radPerS[f - 1][j];
@@ -57,7 +57,7 @@ double dampingWork_J(const PayloadTaskResult& r, std::size_t j) {
   return w;
 }
 
-std::size_t suitIndex(const PayloadTaskResult& r, const std::string& name) {
+std::size_t suitIndex(const TaskResult& r, const std::string& name) {
   const auto it = std::find(r.suitJoints.begin(), r.suitJoints.end(), name);
   if (it == r.suitJoints.end()) throw Error("payload study report: no suit joint '" + name + "'");
   return static_cast<std::size_t>(it - r.suitJoints.begin());
@@ -68,16 +68,16 @@ bool withinFactor2(double ours, double thesis) { return ours * thesis > 0 && std
 
 }  // namespace
 
-ConditionOutcome makeConditionOutcome(const PayloadTaskResult& r, const std::string& lowerBody, const std::string& suit) {
+ConditionOutcome makeConditionOutcome(const TaskResult& r, const std::string& lowerBody, const std::string& suit) {
   ConditionOutcome out;
   out.lowerBody = lowerBody;
   out.suit = suit;
   out.result = &r;
   out.joints = summarizeJoints(r, lowerBody, suit);
-  out.payloadDisplacement_m = r.payloadDisplacement_m.empty() ? 0.0 : r.payloadDisplacement_m.back();
-  for (double v : r.handPositionError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
+  out.payloadDisplacement_m = r.driveProgress.empty() ? 0.0 : r.driveProgress.back();
+  for (double v : r.graspError_m) out.maxHandError_mm = std::max(out.maxHandError_mm, 1e3 * v);
   for (double v : r.constraintError) out.maxConstraintError = std::max(out.maxConstraintError, v);
-  for (double v : r.payloadResidual_N) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
+  for (double v : r.unactuatedResidual) out.maxPayloadResidual_N = std::max(out.maxPayloadResidual_N, v);
   return out;
 }
 
@@ -96,7 +96,7 @@ std::string premiumText(double suited, double unsuited, double threshold) {
 }
 
 StartUpCheck checkStartUp(const ConditionOutcome& c, double window_s, double floor_Nm) {
-  const PayloadTaskResult& r = *c.result;
+  const TaskResult& r = *c.result;
   StartUpCheck s;
   for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
     double early = 0, late = 0;
@@ -387,7 +387,7 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
         "| condition | suit joint | suit angle start -> end (deg) | total (J) | damping part (J) |\n|---|---|---|---:|---:|\n";
   for (const ConditionOutcome* c : {rs, cs}) {
     if (!c) continue;
-    const PayloadTaskResult& r = *c->result;
+    const TaskResult& r = *c->result;
     for (std::size_t j = 0; j < r.suitJoints.size(); ++j) {
       if (r.suitJoints[j].rfind("r_", 0) != 0) continue;
       md += "| " + c->lowerBody + " " + c->suit + " | " + r.suitJoints[j] + " | " + fmt(r.suitAngle_rad.front()[j] * kDegPerRad, 1) +
@@ -397,7 +397,7 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
   }
   md += "\n";
   if (rs) {
-    const PayloadTaskResult& r = *rs->result;
+    const TaskResult& r = *rs->result;
     const std::size_t e = suitIndex(r, "r_elbow");
     const double sweep = std::abs(r.suitAngle_rad.back()[e] - r.suitAngle_rad.front()[e]);
     const double T = r.time_s.back() - r.time_s.front();

@@ -48,7 +48,7 @@ std::vector<std::pair<std::string, double>> headlineFigures(const std::vector<Co
 
 struct SensitivityRun {
   SensitivityVariant variant;
-  std::shared_ptr<const std::vector<PayloadTaskResult>> results;  // the outcomes point into these
+  std::shared_ptr<const std::vector<TaskResult>> results;  // the outcomes point into these
   std::vector<ConditionOutcome> outcomes;
   std::vector<Finding> findings;
   std::vector<std::pair<std::string, double>> headline;

@@ -3,7 +3,7 @@
 // joint torques (.sto, <coordinate>_moment), cumulative work and stick-figure points (CSV); and
 // the per-joint summary rows. Every file is written whole or not at all.
 #include "emusim/tasks/JointWork.h"
-#include "emusim/tasks/PayloadTaskResult.h"
+#include "emusim/tasks/TaskResult.h"
 #include "emusim/suitmodel/SuitJoint.h"
 
 #include <string>
@@ -26,20 +26,20 @@ struct JointSummary {
 };
 
 // Index of a coordinate in the result; throws emusim::Error naming it if absent.
-std::size_t coordinateIndex(const PayloadTaskResult& result, const std::string& coordinate);
+std::size_t coordinateIndex(const TaskResult& result, const std::string& coordinate);
 
 // Summary of every reported joint for one condition ("rigid"/"compliant", "unsuited"/"suited").
-std::vector<JointSummary> summarizeJoints(const PayloadTaskResult& result, const std::string& lowerBody,
+std::vector<JointSummary> summarizeJoints(const TaskResult& result, const std::string& lowerBody,
                                           const std::string& suit);
 
 // Writes folder/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv
 // and, suited, suit_joints.csv (the folder must exist).
-void writeConditionFiles(const PayloadTaskResult& result, const std::string& folder);
+void writeConditionFiles(const TaskResult& result, const std::string& folder);
 
 // suit_joints.csv text: time_s, then per suit joint <j>_suit_angle_deg, <j>_hysteresis_torque_Nm,
 // <j>_damping_torque_Nm, <j>_passive_torque_Nm, <j>_suit_power_W, <j>_suit_work_J (see the
 // file's comment lines). Empty for an unsuited result.
-std::string suitJointsCsv(const PayloadTaskResult& result);
+std::string suitJointsCsv(const TaskResult& result);
 
 // suit_major_loops.csv text: suit_joint,angle_deg,torque_increasing_Nm,torque_decreasing_Nm, each
 // suit joint's major loop (torque scale included) at `samples` suit angles over its range.

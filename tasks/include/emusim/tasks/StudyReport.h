@@ -12,14 +12,14 @@ namespace emusim {
 
 struct ConditionOutcome {
   std::string lowerBody, suit;          // "rigid"/"compliant", "unsuited"/"suited"
-  const PayloadTaskResult* result = nullptr;
+  const TaskResult* result = nullptr;
   std::vector<JointSummary> joints;     // summarizeJoints()
   double payloadDisplacement_m = 0, maxHandError_mm = 0, maxConstraintError = 0, maxPayloadResidual_N = 0;
   double replayMaxAngleError_deg = -1;  // < 0: not run
 };
 
 // Summaries and self-checks of one condition's result (which must outlive the outcome).
-ConditionOutcome makeConditionOutcome(const PayloadTaskResult& result, const std::string& lowerBody,
+ConditionOutcome makeConditionOutcome(const TaskResult& result, const std::string& lowerBody,
                                       const std::string& suit);
 
 // One qualitative finding of the thesis, tested on our numbers by a stated rule.

@@ -1,13 +1,15 @@
 #pragma once
-// What one run of the payload translation task produced: the recorded motion, the
-// inverse-dynamics joint torques and the self-checks, frame by frame, in the human model's
-// coordinate order. SI units (rad, rad/s, N m, m, s).
+// What one run of any task produced: the recorded motion, the inverse-dynamics joint torques,
+// the reported points and the self-checks, frame by frame, in the human model's coordinate
+// order. SI units (rad, rad/s, N m, m, s). Writers, reports and plots take this type, whatever
+// the task.
 #include <string>
 #include <vector>
 
 namespace emusim {
 
-struct PayloadTaskResult {
+struct TaskResult {
+  std::string task;                            // e.g. "spartan_payload"
   std::string condition;                       // e.g. "rigid_suited"
   std::vector<std::string> coordinates;        // human coordinate names
   std::vector<double> time_s;
@@ -18,12 +20,23 @@ struct PayloadTaskResult {
   // The passive-impedance part of it (the law at the recorded q, u) and the suit's generalized
   // force on the coordinate (a load, not part of the joint torque).
   std::vector<std::vector<double>> passiveTorque_Nm, suitTorque_Nm;
+
+  // Reported points: the stick figure (joint centres, hand centres of mass) and the task's own
+  // points, [frame][3 * point + axis] in Ground (m).
+  std::vector<std::string> pointNames;
+  std::vector<std::vector<double>> points_m;
+
+  // The drive's progress (the task says what it is: m along a path, rad of a wheel) and its
+  // value at the end of the motion, as prescribed.
+  std::string driveName, driveUnit;
+  double driveTarget = 0;
+  std::vector<double> driveProgress;
+
   // Self-checks per frame.
-  std::vector<double> payloadDisplacement_m;   // along the path from the start
-  std::vector<double> handPositionError_m;     // max over both hands: hand CM vs its payload point
+  std::vector<double> graspError_m;            // max over the grasps: translational position error
   std::vector<double> constraintError;         // max |position error| of all enabled constraints
-  std::vector<double> payloadResidual_N;       // |generalized force left on the payload| after ID
-  std::vector<double> kineticEnergy_J;         // human + suit + payload
+  std::vector<double> unactuatedResidual;      // |generalized force left on the environment| after ID (N, N m)
+  std::vector<double> kineticEnergy_J;         // human + suit + environment
   std::vector<double> passiveElasticEnergy_J;  // of the passive joint law
   std::vector<double> suitWork_J;              // work done on the suit so far (all suit joints)
   // The suit joints' own share, [frame][suit joint] (suited runs only; empty otherwise):
@@ -33,11 +46,8 @@ struct PayloadTaskResult {
   std::vector<std::string> suitJoints, suitJointCoordinates;
   std::vector<std::vector<double>> suitAngle_rad, suitAngleRate_radPerS, suitHysteresisTorque_Nm,
       suitDampingTorque_Nm, suitJointWork_J;
-  // Start posture minus the thesis's posture, per coordinate (rad; see equilibriumStart).
+  // Start posture minus the file's initial posture, per coordinate (rad; see equilibriumStart).
   std::vector<double> startShift_rad;
-  // Named points for stick figures: [frame][point] = x, y, z in Ground (m).
-  std::vector<std::string> stickPointNames;
-  std::vector<std::vector<double>> stickPoints_m;
   int integratorSteps = 0;
   int equilibriumIterations = 0;               // Newton iterations of the equilibrium start (0: none)
   double sceneWall_s = 0;                      // building, assembling and settling the scene

@@ -1,0 +1,33 @@
+#pragma once
+// Runs many task runs (conditions, sensitivity variants, tasks) on a pool of threads. Scenes
+// are built one at a time (model files, urdfdom's global console handler) and run concurrently,
+// the longest expected first. Results keep the input order and do not depend on the number of
+// threads (every run is deterministic).
+#include "emusim/tasks/Task.h"
+#include "emusim/tasks/TaskOptions.h"
+#include "emusim/tasks/TaskResult.h"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace emusim {
+
+struct TaskJob {
+  std::shared_ptr<const Task> task;
+  TaskOptions options;
+};
+
+struct TaskRun {
+  TaskResult result;
+  double replayMaxAngleError_deg = -1;  // forward-dynamics round trip, < 0: not run
+  double replayWall_s = 0;
+};
+
+// jobs >= 1 threads. replay: also run each job's ID -> FD round trip. onDone(index, run) is
+// called (serialized) as each job finishes. Throws emusim::Error with the first failure (by
+// input order) after every job has stopped.
+std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, bool replay = false,
+                              const std::function<void(std::size_t, const TaskRun&)>& onDone = {});
+
+}  // namespace emusim

@@ -1,0 +1,37 @@
+#pragma once
+// How a task is run, whatever the task: the condition, the recording and the integrator, the
+// start, and the model files and estimated-parameter scaling. A task's own parameters (payload,
+// path, wheel) live in the task.
+#include "emusim/tasks/ModelScaling.h"
+#include "emusim/tasks/TaskCondition.h"
+
+#include <string>
+
+namespace emusim {
+
+struct TaskOptions {
+  TaskCondition condition;
+  double recordInterval_s = 0.01;   // states recorded every 10 ms (at most 100000 frames)
+  double integratorAccuracy = 1e-6; // Runge-Kutta-Merson relative accuracy
+  // The astronaut may first hold the scene still for this long (t < 0, not recorded). From the
+  // equilibrium start nothing moves during a hold; without it the body settles dynamically.
+  // Default 0, as the thesis. At most 60 s.
+  double hold_s = 0.0;
+  // Start from static equilibrium (default): with a compliant lower body the initial posture is
+  // only the initial guess of a static solve (StaticEquilibrium.h) of the whole body, the task's
+  // environment held at its start, under the passive joints and the suit; the motion then starts
+  // with no start-up transient. false: start in the posture as it is. No effect with a rigid
+  // lower body.
+  bool equilibriumStart = true;
+  std::string postureFile;          // empty: models/astronaut/initial_posture.xml
+  std::string suitFile;             // empty: models/emu/suit.csv
+  ModelScaling scaling;             // estimated parameters as in the files by default
+
+  // Throws emusim::Error naming the option for a value out of range, for a task of the given
+  // duration (the interval must divide it, giving at most 100000 frames).
+  void validate(double duration_s) const;
+  // Recorded frames after t = 0 (the frame at t = 0 is one more).
+  int frameCount(double duration_s) const;
+};
+
+}  // namespace emusim

@@ -1,0 +1,127 @@
+// SceneBuilder::finalize: assembly of the initial posture, the rigid condition's locks, the
+// suit's initial histories and the equilibrium start.
+#include "emusim/tasks/SceneBuilder.h"
+
+#include "emusim/Error.h"
+#include "emusim/tasks/TabulatedJointTorques.h"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace emusim {
+
+std::unique_ptr<const Scene> SceneBuilder::finalize() {
+  if (finalized_) throw Error(what() + ": the scene is already finalized");
+  if (!scene_->hasDrive_) throw Error(what() + ": the task set no drive");
+  finalized_ = true;
+  const auto wall0 = std::chrono::steady_clock::now();
+  HumanModel& m = scene_->astronaut_->model();
+  scene_->replayTorques_ = &TabulatedJointTorques::addTo(m, scene_->replayForce_);
+  m.updSystem().realizeTopology();
+  assemble();
+  scene_->astronaut_->initializeSuit(scene_->initial_);
+  scene_->startShift_rad_.assign(m.getCoordinates().size(), 0.0);
+  if (options_.equilibriumStart && condition().lowerBody == LowerBody::Compliant) settleToEquilibrium();
+  m.getSystem().realize(scene_->initial_, SimTK::Stage::Position);
+  const SimTK::MobilizedBody& driven = m.getMatter().getMobilizedBody(scene_->drive_.body);
+  scene_->driveStart_G = driven.getBodyOriginLocation(scene_->initial_);
+  scene_->driveStartAngle_ = driven.getNumQ(scene_->initial_) == 1 ? driven.getOneQ(scene_->initial_, 0) : 0.0;
+  scene_->sceneWall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return std::unique_ptr<const Scene>(scene_.release());
+}
+
+void SceneBuilder::assemble() {
+  const HumanModel& m = scene_->human();
+  SimTK::State& s = scene_->initial_;
+  s = m.getDefaultState();
+  for (const HumanModel::Coordinate& c : m.getCoordinates())
+    if (c.hasScalarQ) s.updQ()[c.q] = postureQ_[c.q];
+  lockForCondition(s);
+  m.getSystem().realize(s, SimTK::Stage::Position);
+  try {
+    SimTK::Assembler assembler(m.getSystem());
+    assembler.setErrorTolerance(1e-10);
+    assembler.setAccuracy(1e-10);
+    assembler.assemble(s);
+  } catch (const std::exception& e) {
+    throw Error(what() + ": assembly failed (the hands cannot be placed at the task's start): " + e.what());
+  }
+  m.getSystem().realize(s, SimTK::Stage::Position);
+  double worst = 0;
+  for (SimTK::ConstraintIndex cx : scene_->grasps_) {
+    const SimTK::Vector err = m.getMatter().getConstraint(cx).getPositionErrorsAsVector(s);
+    for (int i = 0; i < err.size(); ++i) worst = std::max(worst, std::abs(err[i]));
+  }
+  if (worst > 1e-8) {
+    std::ostringstream t;
+    t.precision(4);
+    t << worst * 1e3;
+    throw Error(what() + ": assembly left a hand " + t.str() + " mm from its grasp (unreachable start?)");
+  }
+}
+
+// Rigid lower body: ankles, knees, hips and lumbar locked, with the task's own locks. The
+// pelvis loop is then made of locked mobilizers only, whose multipliers Simbody leaves
+// undefined (NaN; models/SOURCES.md): the loop carries no information while locked.
+void SceneBuilder::lockForCondition(SimTK::State& state) const {
+  const HumanModel& m = scene_->human();
+  std::set<SimTK::MobilizedBodyIndex> locked;
+  const bool rigid = condition().lowerBody == LowerBody::Rigid;
+  for (const HumanModel::Coordinate& c : m.getCoordinates()) {
+    const bool asked = std::find(lockedCoordinates_.begin(), lockedCoordinates_.end(), c.name) != lockedCoordinates_.end();
+    if (((rigid && isLowerBodyCoordinate(c.name)) || asked) && locked.insert(c.mobod).second)
+      m.getMatter().getMobilizedBody(c.mobod).lock(state, SimTK::Motion::Position);
+  }
+  scene_->locked_.assign(locked.begin(), locked.end());
+  if (rigid)
+    for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) m.getMatter().getConstraint(cx).disable(state);
+}
+
+// The compliant body's rest posture with the environment held at its start: the file's posture
+// is the initial guess. Every suit joint's history is the one the move from that posture
+// implies: its initial branch up to the posture's angle, then a monotone leg to the candidate
+// angle (a first-order reversal curve if the leg runs against the initial branch).
+void SceneBuilder::settleToEquilibrium() {
+  const HumanModel& m = scene_->human();
+  SimTK::State& initial = scene_->initial_;
+  std::vector<SimTK::QIndex> freeQ;
+  std::vector<SimTK::UIndex> freeU;
+  for (const HumanModel::Coordinate& c : m.getCoordinates()) {
+    if (!c.hasScalarQ) throw Error(what() + ": coordinate '" + c.name + "' is not a scalar angle (equilibrium start)");
+    freeQ.push_back(c.q);
+    freeU.push_back(c.u);
+  }
+  struct Leg {
+    const SuitJointForce* joint;
+    double start_rad;
+    PreisachHistory start;
+  };
+  std::vector<Leg> legs;
+  for (const SuitJointForce* j : scene_->astronaut().suitJoints())
+    legs.push_back({j, j->getAngle_rad(initial), j->getHistory(initial)});
+  const auto onLegs = [&legs](SimTK::State& s) {
+    for (const Leg& leg : legs) {
+      PreisachHistory h = leg.start;
+      const double move = leg.joint->getAngle_rad(s) - leg.start_rad;
+      if ((h.rising() ? move : -move) < 0) leg.joint->joint().model->recordReversal(h, leg.start_rad);
+      leg.joint->setHistory(s, h);
+    }
+  };
+  const SimTK::Vector startQ = initial.getQ();
+  try {
+    scene_->equilibrium_ = solveStaticEquilibrium(m.getSystem(), initial, freeQ, freeU, onLegs);
+  } catch (const Error& e) {
+    throw Error(what() + ": no equilibrium start found from the initial posture (" + e.what() + ")");
+  }
+  for (std::size_t i = 0; i < freeQ.size(); ++i) scene_->startShift_rad_[i] = initial.getQ()[freeQ[i]] - startQ[freeQ[i]];
+}
+
+double Scene::driveProgress(const SimTK::State& s) const {
+  const SimTK::MobilizedBody& b = matter().getMobilizedBody(drive_.body);
+  if (drive_.kind == Drive::Kind::Angle) return b.getOneQ(s, 0) - driveStartAngle_;
+  return ~(b.getBodyOriginLocation(s) - driveStart_G) * drive_.direction_G;
+}
+
+}  // namespace emusim

@@ -1,0 +1,175 @@
+#include "emusim/tasks/TaskDefinition.h"
+
+#include "emusim/Error.h"
+#include "emusim/tasks/HandwheelTask.h"
+#include "emusim/tasks/ModuleExtractionTask.h"
+#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/TaskFile.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace emusim {
+namespace {
+
+// The file's locks and holds, applied after the task's own additions.
+class TaskWithLocks : public Task {
+public:
+  TaskWithLocks(std::shared_ptr<const Task> task, const TaskFile& f)
+      : task_(std::move(task)), locks_(f.list("locks")), holds_(f.list("holds")),
+        locksWhere_(f.has("locks") ? f.where("locks") : ""), holdsWhere_(f.has("holds") ? f.where("holds") : "") {}
+  std::string name() const override { return task_->name(); }
+  double duration_s() const override { return task_->duration_s(); }
+  void addToScene(SceneBuilder& scene) const override {
+    task_->addToScene(scene);
+    for (const std::string& c : locks_) named(locksWhere_, [&] { scene.lockCoordinate(c); });
+    for (const std::string& c : holds_) named(holdsWhere_, [&] { scene.holdCoordinate(c); });
+  }
+
+private:
+  std::shared_ptr<const Task> task_;
+  std::vector<std::string> locks_, holds_;
+  std::string locksWhere_, holdsWhere_;
+  // An unknown coordinate is found only when the model exists: the message names the file's row.
+  static void named(const std::string& where, const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
+    }
+  }
+};
+
+const std::vector<ParameterSpec> kCommon{{"task_type", "-", true}, {"driven_body", "-", true}, {"conditions", "-", false},
+                                         {"locks", "-", false},     {"holds", "-", false}};
+
+std::vector<ParameterSpec> with(std::vector<ParameterSpec> own) {
+  own.insert(own.end(), kCommon.begin(), kCommon.end());
+  return own;
+}
+
+SimTK::Vec3 vec(const TaskFile& f, const std::string& prefix) {
+  return SimTK::Vec3(f.number(prefix + "_x"), f.number(prefix + "_y"), f.number(prefix + "_z"));
+}
+
+PayloadParameters payloadParameters(const TaskFile& f) {
+  f.validate(with({{"payload_mass", "kg", true},     {"payload_size_x", "m", true},   {"payload_size_y", "m", true},
+                   {"payload_size_z", "m", true},    {"path_waypoints", "-", false},  {"path_distance", "m", false},
+                   {"path_duration", "s", false},    {"path_direction_x", "1", false}, {"path_direction_y", "1", false},
+                   {"path_direction_z", "1", false}}));
+  PayloadParameters p;
+  p.mass_kg = f.number("payload_mass");
+  p.size_m = vec(f, "payload_size");
+  if (f.has("path_waypoints")) {
+    p.path = PayloadPath::fromWaypointFile(f.filePath("path_waypoints"));
+  } else {
+    for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
+      if (!f.has(n)) throw Error(f.path() + ": missing parameter '" + n + "' (or name a path_waypoints file)");
+    p.path = PayloadPath::sinusoidalVelocity(vec(f, "path_direction"), f.number("path_distance"), f.number("path_duration"));
+  }
+  return p;
+}
+
+std::shared_ptr<const Task> payloadTask(const TaskFile& f, const std::string& name) {
+  return std::make_shared<PayloadTranslationTask>(payloadParameters(f), name);
+}
+
+std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& name) {
+  f.validate(with({{"module_mass", "kg", true},      {"module_size_x", "m", true},     {"module_size_y", "m", true},
+                   {"module_size_z", "m", true},     {"rail_direction_x", "1", true},  {"rail_direction_y", "1", true},
+                   {"rail_direction_z", "1", true},  {"pull_distance", "m", true},     {"pull_duration", "s", true},
+                   {"rail_damping", "N s/m", true}}));
+  ModuleParameters p;
+  p.mass_kg = f.number("module_mass");
+  p.size_m = vec(f, "module_size");
+  p.railDirection_G = vec(f, "rail_direction");
+  p.distance_m = f.number("pull_distance");
+  p.duration_s = f.number("pull_duration");
+  p.railDamping_NsPerM = f.number("rail_damping");
+  return std::make_shared<ModuleExtractionTask>(p, name);
+}
+
+std::shared_ptr<const Task> handwheelTask(const TaskFile& f, const std::string& name) {
+  f.validate(with({{"hand", "-", true},            {"wheel_radius", "m", true},     {"wheel_mass", "kg", true},
+                   {"wheel_axis_x", "1", true},    {"wheel_axis_y", "1", true},     {"wheel_axis_z", "1", true},
+                   {"knob_direction_x", "1", true}, {"knob_direction_y", "1", true}, {"knob_direction_z", "1", true},
+                   {"turn_angle", "deg", true},    {"turn_duration", "s", true},    {"bearing_damping", "N m s/rad", true}}));
+  HandwheelParameters p;
+  p.hand = f.text("hand");
+  p.radius_m = f.number("wheel_radius");
+  p.mass_kg = f.number("wheel_mass");
+  p.axis_G = vec(f, "wheel_axis");
+  p.knobDirection_G = vec(f, "knob_direction");
+  p.angle_rad = f.number("turn_angle") * M_PI / 180.0;
+  p.duration_s = f.number("turn_duration");
+  p.bearingDamping_NmsPerRad = f.number("bearing_damping");
+  return std::make_shared<HandwheelTask>(p, name);
+}
+
+struct TaskType {
+  const char* drivenBody;
+  std::function<std::shared_ptr<const Task>(const TaskFile&, const std::string&)> make;
+};
+
+const std::map<std::string, TaskType>& types() {
+  static const std::map<std::string, TaskType> t{{"payload_translation", {"payload", payloadTask}},
+                                                 {"module_extraction", {"module", moduleTask}},
+                                                 {"handwheel", {"wheel", handwheelTask}}};
+  return t;
+}
+
+std::string stem(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string s = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = s.find_last_of('.');
+  return dot == std::string::npos ? s : s.substr(0, dot);
+}
+
+}  // namespace
+
+PayloadParameters PayloadParameters::fromTaskFile(const std::string& path) {
+  const TaskDefinition d = loadTaskFile(path);  // the whole file checked, as emusim_task would
+  if (d.type != "payload_translation")
+    throw Error(path + ": task type '" + d.type + "', where a payload_translation task is needed");
+  return payloadParameters(TaskFile::read(path));
+}
+
+const std::vector<std::string>& taskTypes() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, type] : types()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+TaskDefinition loadTaskFile(const std::string& path) {
+  const TaskFile f = TaskFile::read(path);
+  TaskDefinition d;
+  d.file = path;
+  d.type = f.text("task_type");
+  const auto it = types().find(d.type);
+  if (it == types().end()) {
+    std::string known;
+    for (const std::string& n : taskTypes()) known += (known.empty() ? "" : ", ") + n;
+    throw Error(f.where("task_type") + " is not a known task type (known: " + known + ")");
+  }
+  std::shared_ptr<const Task> task = it->second.make(f, stem(path));
+  if (f.text("driven_body") != it->second.drivenBody)
+    throw Error(f.where("driven_body") + ": a " + d.type + " task drives the " + it->second.drivenBody);
+  d.conditions = f.list("conditions");
+  if (!f.has("conditions")) d.conditions = studyConditions();
+  for (const std::string& c : d.conditions) {
+    try {
+      TaskCondition::fromName(c);
+    } catch (const Error& e) {
+      throw Error(f.where("conditions") + ": " + e.what());
+    }
+  }
+  if (d.conditions.empty()) throw Error(f.where("conditions") + ": no condition to run");
+  d.task = std::make_shared<TaskWithLocks>(task, f);
+  return d;
+}
+
+}  // namespace emusim

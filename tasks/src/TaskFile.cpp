@@ -1,0 +1,100 @@
+#include "emusim/tasks/TaskFile.h"
+
+#include "emusim/Error.h"
+#include "emusim/suitmodel/CsvTable.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace emusim {
+namespace {
+
+bool parseNumber(const std::string& text, double& value) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  value = std::strtod(begin, &end);
+  return end != begin && *end == '\0' && std::isfinite(value);
+}
+
+}  // namespace
+
+TaskFile TaskFile::read(const std::string& path) {
+  const CsvTable t = CsvTable::readFile(path);
+  const auto names = t.textColumn("parameter"), values = t.textColumn("value"), units = t.textColumn("unit");
+  t.columnIndex("source");  // every value carries its source
+  TaskFile f;
+  f.path_ = path;
+  for (std::size_t r = 0; r < t.rowCount(); ++r) f.rows_.push_back({names[r], values[r], units[r], t.lineOfRow(r)});
+  return f;
+}
+
+std::string TaskFile::where(const std::string& name) const {
+  const Row& r = row(name);
+  return path_ + ":" + std::to_string(r.line) + ": parameter '" + printable(r.name) + "' = '" + printable(r.value) + "'";
+}
+
+void TaskFile::validate(const std::vector<ParameterSpec>& specs) const {
+  std::set<std::string> seen;
+  for (const Row& r : rows_) {
+    const std::string at = path_ + ":" + std::to_string(r.line) + ": parameter '" + printable(r.name) + "'";
+    const ParameterSpec* spec = nullptr;
+    for (const ParameterSpec& s : specs)
+      if (r.name == s.name) spec = &s;
+    if (!spec) {
+      std::string known;
+      for (const ParameterSpec& s : specs) known += (known.empty() ? "" : ", ") + std::string(s.name);
+      throw Error(at + " is unknown for this task type (known: " + known + ")");
+    }
+    if (!seen.insert(r.name).second) throw Error(at + " is given twice");
+    if (r.unit != spec->unit)
+      throw Error(at + ": unit must be '" + spec->unit + "', found '" + printable(r.unit) + "'");
+    double v = 0;
+    if (std::string(spec->unit) != "-" && !parseNumber(r.value, v))
+      throw Error(at + ": '" + printable(r.value) + "' is not a finite number");
+  }
+  for (const ParameterSpec& s : specs)
+    if (s.required && !seen.count(s.name))
+      throw Error(path_ + ": missing parameter '" + s.name + "' (" + s.unit + ")");
+}
+
+const TaskFile::Row& TaskFile::row(const std::string& name) const {
+  for (const Row& r : rows_)
+    if (r.name == name) return r;
+  throw Error(path_ + ": missing parameter '" + printable(name) + "'");
+}
+
+bool TaskFile::has(const std::string& name) const {
+  for (const Row& r : rows_)
+    if (r.name == name) return true;
+  return false;
+}
+
+std::string TaskFile::text(const std::string& name) const { return row(name).value; }
+
+double TaskFile::number(const std::string& name) const {
+  double v = 0;
+  if (!parseNumber(row(name).value, v)) throw Error(where(name) + " is not a finite number");
+  return v;
+}
+
+double TaskFile::number(const std::string& name, double fallback) const { return has(name) ? number(name) : fallback; }
+
+std::vector<std::string> TaskFile::list(const std::string& name) const {
+  std::vector<std::string> items;
+  if (!has(name)) return items;
+  std::istringstream in(text(name));
+  for (std::string item; in >> item;)
+    if (item != "none") items.push_back(item);
+  return items;
+}
+
+std::string TaskFile::filePath(const std::string& name) const {
+  const std::string value = text(name);
+  if (!value.empty() && value[0] == '/') return value;
+  const std::size_t slash = path_.find_last_of('/');
+  return slash == std::string::npos ? value : path_.substr(0, slash + 1) + value;
+}
+
+}  // namespace emusim
