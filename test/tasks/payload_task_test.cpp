@@ -2,7 +2,8 @@
 // energy balance, convergence with the recording interval, symmetry, bad options.
 #include "emusim/Error.h"
 #include "emusim/tasks/JointWork.h"
-#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/PayloadTaskOptions.h"
+#include "emusim/tasks/TaskRunner.h"
 #include "emusim/tasks/StudyFiles.h"
 
 #include <catch2/catch.hpp>
@@ -19,9 +20,20 @@ using Catch::Matchers::Contains;
 namespace {
 
 struct Run {
-  std::unique_ptr<PayloadTranslationTask> task;
-  PayloadTaskResult result;
+  std::shared_ptr<const Task> task;
+  std::unique_ptr<TaskRunner> runner;
+  TaskResult result;
 };
+
+// The payload task of these options, its scene built (throws what the scene's checks throw).
+std::unique_ptr<TaskRunner> build(const PayloadTaskOptions& o, std::shared_ptr<const Task>& task) {
+  task = o.makeTask();
+  return std::make_unique<TaskRunner>(*task, o);
+}
+void build(const PayloadTaskOptions& o) {
+  std::shared_ptr<const Task> task;
+  build(o, task);
+}
 
 // Each condition is simulated once per test process (about a second each).
 const Run& run(LowerBody lower, bool suited, double interval = 0.01, double hold = 0.0,
@@ -31,15 +43,15 @@ const Run& run(LowerBody lower, bool suited, double interval = 0.01, double hold
   auto it = cache.find(key);
   if (it == cache.end()) {
     PayloadTaskOptions o;
-    o.lowerBody = lower;
-    o.suited = suited;
+    o.condition.lowerBody = lower;
+    o.condition.suited = suited;
     o.recordInterval_s = interval;
     o.hold_s = hold;
     o.integratorAccuracy = accuracy;
     o.equilibriumStart = equilibriumStart;
     Run r;
-    r.task = std::make_unique<PayloadTranslationTask>(o);
-    r.result = r.task->run();
+    r.runner = build(o, r.task);
+    r.result = r.runner->run();
     it = cache.emplace(key, std::move(r)).first;
   }
   return it->second;
@@ -79,19 +91,19 @@ TEST_CASE("Payload path: thesis eq. 3.16 and waypoints") {
 TEST_CASE("Hands and payload follow the path with bounded constraint errors") {
   for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
     for (bool suited : {false, true}) {
-      const PayloadTaskResult& r = run(lower, suited).result;
+      const TaskResult& r = run(lower, suited).result;
       INFO(r.condition);
       REQUIRE(r.time_s.size() == 1001);
-      CHECK(r.payloadDisplacement_m.back() == Approx(0.25).margin(1e-9));
-      CHECK(maxOf(r.handPositionError_m) < 1e-3 * 1e-3);  // below 1 micrometre (issue: under 1 mm)
+      CHECK(r.driveProgress.back() == Approx(0.25).margin(1e-9));
+      CHECK(maxOf(r.graspError_m) < 1e-3 * 1e-3);  // below 1 micrometre (issue: under 1 mm)
       CHECK(maxOf(r.constraintError) < 1e-8);            // integrator constraint tolerance 1e-10
-      CHECK(maxOf(r.payloadResidual_N) < 1e-9);          // the drive is really removed
+      CHECK(maxOf(r.unactuatedResidual) < 1e-9);          // the drive is really removed
     }
 }
 
 TEST_CASE("Rigid lower body: suited and unsuited postures are identical") {
-  const PayloadTaskResult& u = run(LowerBody::Rigid, false).result;
-  const PayloadTaskResult& s = run(LowerBody::Rigid, true).result;
+  const TaskResult& u = run(LowerBody::Rigid, false).result;
+  const TaskResult& s = run(LowerBody::Rigid, true).result;
   double worst = 0;
   for (std::size_t f = 0; f < u.time_s.size(); ++f)
     for (std::size_t i = 0; i < u.coordinates.size(); ++i) worst = std::max(worst, std::abs(u.q_rad[f][i] - s.q_rad[f][i]));
@@ -108,7 +120,7 @@ TEST_CASE("Inverse-dynamics round trip: forward dynamics driven by the torques r
   for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
     for (bool suited : {false, true}) {
       const Run& r = run(lower, suited);
-      const auto q = r.task->replayWithJointTorques(r.result);
+      const auto q = r.runner->replay(r.result);
       double worst = 0;
       for (std::size_t f = 0; f < q.size(); ++f)
         for (std::size_t i = 0; i < q[f].size(); ++i) worst = std::max(worst, std::abs(q[f][i] - r.result.q_rad[f][i]));
@@ -130,7 +142,7 @@ TEST_CASE("From the thesis's start, the round-trip error is the frames' discreti
     const double intervals[2] = {0.01, 0.005};
     for (int k = 0; k < 2; ++k) {
       const Run& r = run(LowerBody::Compliant, suited, intervals[k], 0.0, PayloadTaskOptions().integratorAccuracy, false);
-      const auto q = r.task->replayWithJointTorques(r.result);
+      const auto q = r.runner->replay(r.result);
       for (std::size_t f = 0; f < q.size(); ++f)
         for (std::size_t i = 0; i < q[f].size(); ++i) error[k] = std::max(error[k], std::abs(q[f][i] - r.result.q_rad[f][i]));
     }
@@ -141,8 +153,8 @@ TEST_CASE("From the thesis's start, the round-trip error is the frames' discreti
 
 TEST_CASE("Unsuited rigid: the signed joint work balances the kinetic and passive elastic energy") {
   const Run& run0 = run(LowerBody::Rigid, false);
-  const PayloadTaskResult& r = run0.result;
-  const HumanModel& m = run0.task->astronaut().model();
+  const TaskResult& r = run0.result;
+  const HumanModel& m = run0.runner->scene().human();
   const std::size_t n = r.coordinates.size(), frames = r.time_s.size();
   // Damping coefficient per coordinate (0 where there is no passive law).
   std::vector<double> b(n, 0.0);
@@ -182,8 +194,8 @@ TEST_CASE("Unsuited rigid: the signed joint work balances the kinetic and passiv
 TEST_CASE("Work figures converge: halving the recording interval changes them by less than 1 %") {
   for (LowerBody lower : {LowerBody::Rigid, LowerBody::Compliant})
   for (bool suited : {false, true}) {
-    const PayloadTaskResult& a = run(lower, suited, 0.01).result;
-    const PayloadTaskResult& b = run(lower, suited, 0.005).result;
+    const TaskResult& a = run(lower, suited, 0.01).result;
+    const TaskResult& b = run(lower, suited, 0.005).result;
     const auto sa = summarizeJoints(a, "x", suited ? "suited" : "unsuited");
     const auto sb = summarizeJoints(b, "x", suited ? "suited" : "unsuited");
     for (std::size_t j = 0; j < sa.size(); ++j) {
@@ -201,8 +213,8 @@ TEST_CASE("Work figures converge: halving the recording interval changes them by
 TEST_CASE("Work figures converge with the integrator accuracy") {
   for (bool suited : {false, true}) {
     const double tight = 0.1 * PayloadTaskOptions().integratorAccuracy;
-    const PayloadTaskResult& a = run(LowerBody::Compliant, suited).result;
-    const PayloadTaskResult& b = run(LowerBody::Compliant, suited, 0.01, 0.0, tight).result;
+    const TaskResult& a = run(LowerBody::Compliant, suited).result;
+    const TaskResult& b = run(LowerBody::Compliant, suited, 0.01, 0.0, tight).result;
     const auto sa = summarizeJoints(a, "x", suited ? "suited" : "unsuited");
     const auto sb = summarizeJoints(b, "x", suited ? "suited" : "unsuited");
     REQUIRE(sa.size() == sb.size());
@@ -216,7 +228,7 @@ TEST_CASE("Work figures converge with the integrator accuracy") {
 }
 
 TEST_CASE("The split rule is symmetric for the symmetric task") {
-  const PayloadTaskResult& r = run(LowerBody::Compliant, true).result;
+  const TaskResult& r = run(LowerBody::Compliant, true).result;
   for (const char* joint : {"ankle_flexion", "knee_flexion", "hip_flexion", "shoulder_flexion", "elbow_flexion"}) {
     const std::size_t ri = coordinateIndex(r, std::string("r_") + joint), li = coordinateIndex(r, std::string("l_") + joint);
     double worst = 0, scale = 0;
@@ -230,42 +242,43 @@ TEST_CASE("The split rule is symmetric for the symmetric task") {
 }
 
 TEST_CASE("The Spartan task file gives the thesis's task, the same as the option defaults") {
-  const PayloadTaskOptions file = PayloadTaskOptions::fromTaskFile(std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/tasks/spartan_payload.csv");
-  const PayloadTaskOptions defaults;
-  CHECK(file.payloadMass_kg == 1200.0);
-  CHECK(file.payloadMass_kg == defaults.payloadMass_kg);
-  CHECK((file.payloadSize_m - defaults.payloadSize_m).norm() == 0.0);
+  const PayloadParameters file = PayloadParameters::fromTaskFile(std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/tasks/spartan_payload.csv");
+  const PayloadParameters defaults;
+  CHECK(file.mass_kg == 1200.0);
+  CHECK(file.mass_kg == defaults.mass_kg);
+  CHECK((file.size_m - defaults.size_m).norm() == 0.0);
   for (double t : {0.0, 2.5, 8.05, 10.0}) CHECK((file.path.displacement_G(t) - defaults.path.displacement_G(t)).norm() < 1e-15);
   const std::string bad = "/tmp/emusim_task_" + std::to_string(::getpid()) + ".csv";
-  std::ofstream(bad) << "parameter,value,unit,source\npayload_mass,1200,g,x\n";
-  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains(bad + ":2") && Contains("unit must be 'kg'"));
-  std::ofstream(bad) << "parameter,value,unit,source\npayload_mass,1200,kg,x\n";
-  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains("missing parameter"));
-  std::ofstream(bad) << "parameter,value,unit,source\npayload_colour,1,1,x\n";
-  CHECK_THROWS_WITH(PayloadTaskOptions::fromTaskFile(bad), Contains("'payload_colour' is unknown"));
+  const std::string head = "parameter,value,unit,source\ntask_type,payload_translation,-,x\ndriven_body,payload,-,x\n";
+  std::ofstream(bad) << head << "payload_mass,1200,g,x\n";
+  CHECK_THROWS_WITH(PayloadParameters::fromTaskFile(bad), Contains(bad + ":4") && Contains("unit must be 'kg'"));
+  std::ofstream(bad) << head << "payload_mass,1200,kg,x\n";
+  CHECK_THROWS_WITH(PayloadParameters::fromTaskFile(bad), Contains("missing parameter"));
+  std::ofstream(bad) << head << "payload_colour,1,1,x\n";
+  CHECK_THROWS_WITH(PayloadParameters::fromTaskFile(bad), Contains("'payload_colour' is unknown"));
   std::remove(bad.c_str());
 }
 
 TEST_CASE("Bad task options are rejected clearly") {
   PayloadTaskOptions o;
   o.recordInterval_s = 0.02;
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("recording interval"));
+  CHECK_THROWS_WITH(build(o), Contains("recording interval"));
   o = PayloadTaskOptions{};
-  o.path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 0.5, 10.0);  // push 0.5 m away: beyond reach
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("unreachable path") && Contains("r_hand"));
+  o.payload.path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 0.5, 10.0);  // push 0.5 m away: beyond reach
+  CHECK_THROWS_WITH(build(o), Contains("unreachable target") && Contains("r_hand"));
   o = PayloadTaskOptions{};
   o.recordInterval_s = 0.007;  // 10 s / 7 ms is not whole: the last frame would miss the end
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("does not divide"));
+  CHECK_THROWS_WITH(build(o), Contains("does not divide"));
   o = PayloadTaskOptions{};
   o.recordInterval_s = 1e-5;  // 10^6 frames: more than the 10^5 allowed
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("gives 1000000 frames") && Contains("at most 100000"));
+  CHECK_THROWS_WITH(build(o), Contains("gives 1000000 frames") && Contains("at most 100000"));
   o = PayloadTaskOptions{};
   o.hold_s = 61;
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("hold time must be in [0, 60] s"));
+  CHECK_THROWS_WITH(build(o), Contains("hold time must be in [0, 60] s"));
   o = PayloadTaskOptions{};
-  o.payloadMass_kg = -5;
-  CHECK_THROWS_WITH(PayloadTranslationTask(o), Contains("payload mass"));
+  o.payload.mass_kg = -5;
+  CHECK_THROWS_WITH(build(o), Contains("payload mass"));
   o = PayloadTaskOptions{};
   o.postureFile = "/nonexistent/posture.xml";
-  CHECK_THROWS_AS(PayloadTranslationTask(o), Error);
+  CHECK_THROWS_AS(build(o), Error);
 }

@@ -1,8 +1,8 @@
 // StaticEquilibrium: a closed-form case (two springs in series closed by a weld) and the
 // Spartan task's equilibrium start (no start-up transient in any condition).
 #include "emusim/Error.h"
-#include "emusim/tasks/PayloadTaskRunner.h"
-#include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/TaskBatch.h"
+#include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/StaticEquilibrium.h"
 #include "emusim/tasks/StudyReport.h"
 
@@ -79,16 +79,17 @@ TEST_CASE("Static equilibrium rejects velocity constraints and a system with no 
 TEST_CASE("Every Spartan condition starts at rest in equilibrium: no start-up transient") {
   PayloadTaskOptions base;
   std::vector<PayloadTaskOptions> options;
-  for (const std::string& c : studyConditions()) options.push_back(conditionOptions(base, c));
+  for (const std::string& c : studyConditions()) options.push_back(base.withCondition(c));
   for (const char* c : {"compliant_unsuited", "compliant_suited"}) {  // the thesis's posture as it is
-    options.push_back(conditionOptions(base, c));
+    options.push_back(base.withCondition(c));
     options.back().equilibriumStart = false;
   }
-  const std::vector<PayloadRun> runs = runPayloadTasks(options, 2);
+  std::vector<TaskJob> jobs;
+  for (const PayloadTaskOptions& o : options) jobs.push_back({o.makeTask(), o});
+  const std::vector<TaskRun> runs = runTasks(jobs, 2);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const PayloadTaskResult& r = runs[k].result;
-    const ConditionOutcome c = makeConditionOutcome(r, options[k].lowerBody == LowerBody::Rigid ? "rigid" : "compliant",
-                                                    options[k].suited ? "suited" : "unsuited");
+    const TaskResult& r = runs[k].result;
+    const ConditionOutcome c = makeConditionOutcome(r, options[k].condition.lowerBodyName(), options[k].condition.suitName());
     const StartUpCheck su = checkStartUp(c);
     INFO(r.condition << (options[k].equilibriumStart ? "" : " from the thesis's posture") << ": early/late "
                      << su.maxTorqueEarly_Nm << "/" << su.maxTorqueLate_Nm << " N m, worst " << su.worstCoordinate << " "
@@ -106,7 +107,7 @@ TEST_CASE("Every Spartan condition starts at rest in equilibrium: no start-up tr
       // Task work, not stored energy released: the first 0.5 s (5 % of the task, where the path
       // speed is below 2.5 % of its peak) carry under 2 % of the work; observed 0.2 % or less.
       CHECK(su.workEarly_J < 0.02 * su.workTotal_J);
-      if (options[k].lowerBody == LowerBody::Compliant) CHECK(r.equilibriumIterations > 0);
+      if (options[k].condition.lowerBody == LowerBody::Compliant) CHECK(r.equilibriumIterations > 0);
     } else {
       // The thesis's posture is not an equilibrium: the same rules fail (the test can tell).
       CHECK(su.maxTorqueEarly_Nm > 1.1 * su.maxTorqueLate_Nm);
