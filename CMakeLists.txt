@@ -27,6 +27,7 @@ include(cmake/EmusimTargets.cmake)
 find_package(Simbody 3.7 REQUIRED)
 find_package(urdfdom REQUIRED)
 
+add_subdirectory(foundation)
 add_subdirectory(suitmodel)
 if(EXISTS ${PROJECT_SOURCE_DIR}/humanmodel/CMakeLists.txt)
   add_subdirectory(humanmodel)

@@ -2,6 +2,17 @@
 
 set(EMUSIM_LIBRARY_TARGETS "" CACHE INTERNAL "emusim library targets")
 
+# Relocatable install: nothing installed holds an absolute path. The installed programs find
+# libemusim_foundation.so through an RPATH relative to themselves, and the library finds the
+# models folder relative to itself (foundation/src/ModelFiles.cpp), so a prefix that is moved
+# after `cmake --install` still works. Both relative paths are computed here from the
+# GNUInstallDirs variables (they may be changed on the command line).
+file(RELATIVE_PATH EMUSIM_BINDIR_TO_LIBDIR
+  ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH EMUSIM_LIBDIR_TO_MODELS
+  ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/emusim/models)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${EMUSIM_BINDIR_TO_LIBDIR}")
+
 # Warnings on everywhere; -Werror when EMUSIM_WERROR is set (CI).
 function(emusim_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
@@ -10,28 +21,33 @@ endfunction()
 
 # Debian's libsimbody 3.7 was built without NDEBUG and SimTK::StateImpl has
 # members that exist only #ifndef NDEBUG, so code compiled with -DNDEBUG sees a
-# different State layout and segfaults (notes/simbody-3.7.md section 0).
+# different State layout and segfaults (models/SOURCES.md [B1]).
 # PUBLIC so that every consumer of a Simbody-based emusim target inherits it.
 function(emusim_use_simbody target)
   target_link_libraries(${target} PUBLIC ${Simbody_LIBRARIES})
   target_compile_options(${target} PUBLIC -UNDEBUG)
 endfunction()
 
-# emusim_add_library(<name> SOURCES ... [DEPENDS ...] [SIMBODY])
-# Creates emusim_<name>, alias emusim::<name>, with headers in <folder>/include.
+# emusim_add_library(<name> SOURCES ... [DEPENDS ...] [SIMBODY] [SHARED])
+# Creates emusim_<name>, alias emusim::<name>, with headers in <folder>/include. SHARED makes a
+# shared library whatever BUILD_SHARED_LIBS says (foundation: it locates the installed models
+# folder relative to its own file, which a static library copied into a program cannot do).
 function(emusim_add_library name)
-  cmake_parse_arguments(ARG "SIMBODY" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMBODY;SHARED" "" "SOURCES;DEPENDS" ${ARGN})
   set(target emusim_${name})
-  add_library(${target} ${ARG_SOURCES})
+  if(ARG_SHARED)
+    add_library(${target} SHARED ${ARG_SOURCES})
+    set_target_properties(${target} PROPERTIES
+      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  else()
+    add_library(${target} ${ARG_SOURCES})
+  endif()
   add_library(emusim::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME emusim_${name})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_17)
-  target_compile_definitions(${target} PRIVATE
-    EMUSIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-    EMUSIM_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emusim/models")
   if(ARG_DEPENDS)
     target_link_libraries(${target} PUBLIC ${ARG_DEPENDS})
   endif()

@@ -46,7 +46,7 @@ if [[ "$mode" == fuzz || "$mode" == all ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_FUZZ=ON -DEMUSIM_BUILD_EXAMPLES=OFF \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
-    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
   cmake --build "$build" -j"$jobs" --target emusim_fuzz_targets
   failed=()
   for exe in "$build"/bin/fuzz_*; do

@@ -7,13 +7,14 @@
 //   everett_surface.csv    alpha_deg,beta_deg,everett_Nm on a 1-degree grid
 //   interface_t60.csv      the turning points of the history at t = 60 s (interface I(t))
 // Plot them with examples/plot_elbow_hysteresis.py (Figures 4.1 and 4.2).
-#include "emusim/Error.h"
-#include "emusim/ToolMain.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/suitmodel/MajorLoopFile.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/suitmodel/SuitJointForce.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <cmath>
 #include <cstdio>
@@ -96,7 +97,7 @@ int run(int argc, char** argv) {
   const std::vector<Leg> legs = thesisMotion();
   const double sample_s = 0.1;
 
-  // Minimal arm: forearm+hand (de Leva, data-sources.md 2.2 [D]: 1.672 kg, CM 0.1825 m from
+  // Minimal arm: forearm+hand (de Leva, models/SOURCES.md [S6] [D]: 1.672 kg, CM 0.1825 m from
   // the elbow, 0.0225 kg m^2) on a pin about z; the upper arm is ground. The inertia does not
   // affect the suit torque (the angle is prescribed); it makes the system a real arm.
   SimTK::MultibodySystem system;

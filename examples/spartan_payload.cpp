@@ -4,11 +4,11 @@
 //   summary.csv, checks.csv, report.md (thesis Tables 4.1-4.3 side by side with ours),
 //   <lower>_<suit>/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv,
 //   figures/*.png (via examples/plot_spartan_payload.py, Figures 4.3-4.10).
-#include "emusim/Error.h"
-#include "emusim/ToolMain.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/ModelFiles.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/Units.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/PayloadTaskRunner.h"
 #include "emusim/tasks/SensitivityStudy.h"

@@ -16,9 +16,8 @@ emusim_add_library(humanmodel
     src/PassiveJointForce.cpp
     src/PassiveJointLaw.cpp
     src/Posture.cpp
-    src/StorageTable.cpp
     src/UrdfDescription.cpp
-  DEPENDS emusim::suitmodel
+  DEPENDS emusim::foundation
   SIMBODY)
 # urdfdom and TinyXML are implementation details (no public header includes them).
 target_link_libraries(emusim_humanmodel PRIVATE urdfdom::urdfdom_model ${EMUSIM_TINYXML_LIBRARY})

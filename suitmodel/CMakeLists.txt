@@ -1,15 +1,15 @@
-# emusim::suitmodel: the EMU suit-joint Preisach model. The core does not include Simbody.
+# emusim::suitmodel: the EMU suit-joint Preisach model, on emusim::foundation. The core does not
+# include Simbody.
 emusim_add_library(suitmodel
   SOURCES
-    src/CsvTable.cpp
     src/EverettSurface.cpp
-    src/FileOutput.cpp
     src/MajorLoop.cpp
-    src/ModelFiles.cpp
+    src/MajorLoopFile.cpp
     src/MonotoneCubic.cpp
     src/PreisachModel.cpp
     src/SuitDefinition.cpp
-    src/TransitionFamily.cpp)
+    src/TransitionFamily.cpp
+  DEPENDS emusim::foundation)
 
 # emusim::suitjoint: the Simbody adapter (SuitJointForce and its reversal event handler).
 emusim_add_library(suitjoint

@@ -1,6 +1,6 @@
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/CsvTable.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <cerrno>
 #include <cmath>

@@ -1,8 +1,7 @@
-#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/foundation/FileOutput.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -24,23 +23,6 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     std::remove(partial.c_str());
     throw Error(path + ": cannot rename the completed file into place");
   }
-}
-
-std::string formatFullPrecision(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
-
-std::string formatResult(double value, const char* column, std::size_t row) {
-  if (!std::isfinite(value))
-    checkResultFinite(value, std::string("column '") + column + "', data row " + std::to_string(row));
-  return formatFullPrecision(value);
-}
-
-void checkResultFinite(double value, const std::string& what) {
-  if (!std::isfinite(value))
-    throw Error("refusing to write a non-finite result (" + formatFullPrecision(value) + ") at " + what);
 }
 
 }  // namespace emusim

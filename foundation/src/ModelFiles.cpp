@@ -1,24 +1,39 @@
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
+
+#include <dlfcn.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <vector>
+#include <system_error>
 
 namespace emusim {
 namespace {
+
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
-const std::vector<std::string>& knownJoints() {
-  static const std::vector<std::string> joints{"elbow", "shoulder", "knee", "ankle"};
-  return joints;
+// An object of this library, whose address dladdr maps back to the library file.
+const char libraryAnchor = 0;
+
+// <folder of this shared library>/EMUSIM_LIBDIR_TO_MODELS if that folder exists, else "".
+std::string modelsBesideLibrary() {
+  Dl_info info{};
+  if (dladdr(&libraryAnchor, &info) == 0 || !info.dli_fname || !*info.dli_fname) return "";
+  std::error_code ec;
+  const std::filesystem::path library = std::filesystem::absolute(info.dli_fname, ec);
+  if (ec) return "";
+  const std::filesystem::path models =
+      (library.parent_path() / EMUSIM_LIBDIR_TO_MODELS).lexically_normal();
+  return std::filesystem::is_directory(models, ec) ? models.string() : "";
 }
+
 }  // namespace
 
 std::string modelsDirectory() {
   if (const char* env = std::getenv("EMUSIM_MODELS_DIR"); env && *env) return env;
-  if (exists(std::string(EMUSIM_INSTALL_MODELS_DIR) + "/emu/elbow.csv")) return EMUSIM_INSTALL_MODELS_DIR;
+  if (const std::string installed = modelsBesideLibrary(); !installed.empty()) return installed;
   return EMUSIM_SOURCE_MODELS_DIR;
 }
 
@@ -28,17 +43,6 @@ std::string modelFile(const std::string& relativePath) {
     throw Error("model file '" + relativePath + "' not found at " + path +
                 " (set EMUSIM_MODELS_DIR to the models directory)");
   return path;
-}
-
-std::string majorLoopFileForJoint(const std::string& joint) {
-  const bool isPath = joint.find('/') != std::string::npos ||
-                      (joint.size() > 4 && joint.compare(joint.size() - 4, 4, ".csv") == 0);
-  if (isPath) return joint;
-  for (const auto& known : knownJoints())
-    if (joint == known) return modelFile("emu/" + joint + ".csv");
-  std::string list;
-  for (const auto& known : knownJoints()) list += (list.empty() ? "" : ", ") + known;
-  throw Error("unknown suit joint '" + printable(joint) + "' (known: " + list + ", or a path to a major-loop CSV)");
 }
 
 }  // namespace emusim

@@ -1,16 +1,15 @@
-#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/foundation/StorageTable.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace emusim {
 
@@ -232,38 +231,21 @@ void StorageTable::writeFile(const std::string& path) const {
       throw Error(path + ": the description line '" + printable(d) +
                   "' would be read back as a header key; the writer sets those itself");
   }
-  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot open a temporary file for writing (" + tmp + ")");
-    out << (name.empty() ? std::string("emusim") : headerText(name)) << "\n"
-        << "version=1\n"
-        << "nRows=" << rows.size() << "\n"
-        << "nColumns=" << labels.size() << "\n"
-        << "inDegrees=" << (inDegrees ? "yes" : "no") << "\n";
-    for (const auto& d : description) out << headerText(d) << "\n";
-    out << "endheader\n";
-    for (std::size_t i = 0; i < labels.size(); ++i) out << (i ? "\t" : "") << labels[i];
+  std::ostringstream out;
+  out << (name.empty() ? std::string("emusim") : headerText(name)) << "\n"
+      << "version=1\n"
+      << "nRows=" << rows.size() << "\n"
+      << "nColumns=" << labels.size() << "\n"
+      << "inDegrees=" << (inDegrees ? "yes" : "no") << "\n";
+  for (const auto& d : description) out << headerText(d) << "\n";
+  out << "endheader\n";
+  for (std::size_t i = 0; i < labels.size(); ++i) out << (i ? "\t" : "") << labels[i];
+  out << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) out << (i ? "\t" : "") << formatFullPrecision(r[i]);
     out << "\n";
-    char buf[40];
-    for (const auto& r : rows) {
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%.17g", r[i]);
-        out << (i ? "\t" : "") << buf;
-      }
-      out << "\n";
-    }
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed (disk full or I/O error)");
-    }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot move the finished file into place");
-  }
+  writeFileAtomically(path, out.str());
 }
 
 }  // namespace emusim

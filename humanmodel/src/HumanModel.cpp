@@ -1,8 +1,8 @@
 #include "emusim/humanmodel/HumanModel.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/PassiveJointForce.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -280,8 +280,8 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
 }
 
 std::string HumanModel::findModelsDir() {
-  // The one lookup rule of suitmodel's ModelFiles.h, so the suit files and the astronaut come
-  // from the same folder (an empty EMUSIM_MODELS_DIR counts as unset in both).
+  // The one lookup of foundation's ModelFiles.h (its order is documented there), so the suit
+  // files and the astronaut always come from the same folder.
   const std::string dir = modelsDirectory();
   if (!fileExists(dir + "/astronaut/astronaut.urdf"))
     throw Error("cannot find the emusim models folder: " + dir + "/astronaut/astronaut.urdf does not exist; set "

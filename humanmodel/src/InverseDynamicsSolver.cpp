@@ -1,6 +1,6 @@
 #include "emusim/humanmodel/InverseDynamicsSolver.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 namespace emusim {
 

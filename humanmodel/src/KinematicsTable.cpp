@@ -1,8 +1,8 @@
 #include "emusim/humanmodel/KinematicsTable.h"
 
-#include "emusim/Error.h"
-#include "emusim/humanmodel/StorageTable.h"
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/StorageTable.h"
+#include "emusim/foundation/CsvTable.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "emusim/humanmodel/UrdfDescription.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "XmlBounds.h"
 
 #include <console_bridge/console.h>
@@ -326,7 +326,7 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
   }
 
   // A terminal link without mass: Simbody would silently give NaN accelerations on the
-  // mobilizer above it (notes/simbody-3.7.md 9.2). The root is welded to ground and exempt.
+  // mobilizer above it (models/SOURCES.md [B7]). The root is welded to ground and exempt.
   for (const UrdfLink& l : d.links_) {
     if (l.name == d.rootLink_ || !l.childJoints.empty()) continue;
     if (!l.hasInertial || l.inertial.mass_kg <= 0)

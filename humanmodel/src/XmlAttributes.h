@@ -1,7 +1,7 @@
 #pragma once
 // Internal: reading the small XML side files of the astronaut model (loop closures, passive
 // joints, EMU mass properties, postures) with TinyXML, with errors naming file, line, element.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "XmlBounds.h"
 
 #include <tinyxml.h>

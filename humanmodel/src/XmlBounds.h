@@ -2,7 +2,7 @@
 // Internal: what emusim's XML loaders (URDF, side files) accept before any XML parser sees the
 // text. TinyXML (also inside urdfdom) parses recursively, so a document nested tens of
 // thousands of elements deep overflows the stack; the limits are far above any model file.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <cstddef>
 #include <string>

@@ -10,11 +10,11 @@
 // missing speeds/accelerations from a quintic GCV smoothing spline (humanmodel README).
 // Bad input: one "error: ..." line on stderr, exit status 1 (2 for usage errors), and no
 // output file is written.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/InverseDynamicsSolver.h"
 #include "emusim/humanmodel/KinematicsTable.h"
-#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/foundation/StorageTable.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #pragma once
 // Internal helpers shared by the reversal-curve family and the Everett surface.
-#include "emusim/Error.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/Units.h"
 
 #include <cmath>
 #include <cstddef>

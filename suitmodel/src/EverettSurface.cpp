@@ -1,9 +1,9 @@
 #include "emusim/suitmodel/EverettSurface.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "AngleGrid.h"
 #include "emusim/suitmodel/MonotoneCubic.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <array>
 #include <cmath>

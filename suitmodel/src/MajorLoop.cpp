@@ -1,8 +1,8 @@
 #include "emusim/suitmodel/MajorLoop.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/CsvTable.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/CsvTable.h"
+#include "emusim/foundation/Units.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,6 +1,6 @@
 #include "emusim/suitmodel/PreisachModel.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/MajorLoop.h"
 
 #include <algorithm>

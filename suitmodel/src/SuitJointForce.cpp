@@ -1,6 +1,6 @@
 #include "emusim/suitmodel/SuitJointForce.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/SuitJointReversalHandler.h"
 
 #include <cmath>

@@ -1,10 +1,11 @@
 #include "emusim/suitmodel/TransitionFamily.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "AngleGrid.h"
-#include "emusim/suitmodel/CsvTable.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/CsvTable.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/Units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,13 @@
 // hysteresis_trace: runs a suit joint's Preisach model along a recorded angle sequence, or
 // writes its Everett surface on a grid. See --help.
-#include "emusim/Error.h"
-#include "emusim/ToolMain.h"
-#include "emusim/suitmodel/CsvTable.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/CsvTable.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/suitmodel/MajorLoopFile.h"
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <cmath>
 #include <cstdlib>

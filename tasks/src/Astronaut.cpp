@@ -1,7 +1,7 @@
 #include "emusim/tasks/Astronaut.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ModelFiles.h"
 
 namespace emusim {
 

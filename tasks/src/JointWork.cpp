@@ -1,6 +1,6 @@
 #include "emusim/tasks/JointWork.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <algorithm>
 #include <cmath>

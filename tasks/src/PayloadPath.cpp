@@ -1,7 +1,7 @@
 #include "emusim/tasks/PayloadPath.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/CsvTable.h"
 
 #include <cmath>
 #include <sstream>

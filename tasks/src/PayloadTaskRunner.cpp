@@ -1,6 +1,6 @@
 #include "emusim/tasks/PayloadTaskRunner.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/PayloadTranslationTask.h"
 
 #include <algorithm>

@@ -2,9 +2,9 @@
 
 #include "emusim/tasks/StaticEquilibrium.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/Posture.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 
 #include <Eigen/Dense>
 
@@ -312,7 +312,7 @@ void PayloadTranslationTask::lockForCondition(SimTK::State& state) const {
     if (isLowerBodyCoordinate(c.name) && locked.insert(c.mobod).second)
       m.getMatter().getMobilizedBody(c.mobod).lock(state, SimTK::Motion::Position);
   // The pelvis loop is then made of locked mobilizers only, whose multipliers Simbody leaves
-  // undefined (NaN, notes/simbody-3.7.md 6): the loop carries no information while locked.
+  // undefined (NaN, models/SOURCES.md [B5]): the loop carries no information while locked.
   for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) m.getMatter().getConstraint(cx).disable(state);
 }
 

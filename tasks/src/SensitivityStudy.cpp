@@ -1,7 +1,7 @@
 #include "emusim/tasks/SensitivityStudy.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/NumberFormat.h"
 #include "emusim/tasks/PayloadTaskRunner.h"
 
 #include <algorithm>

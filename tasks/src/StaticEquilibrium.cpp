@@ -1,6 +1,6 @@
 #include "emusim/tasks/StaticEquilibrium.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <Eigen/Dense>
 

@@ -1,9 +1,10 @@
 #include "emusim/tasks/StudyFiles.h"
 
-#include "emusim/Error.h"
-#include "emusim/humanmodel/StorageTable.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/StorageTable.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/Units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 #include "emusim/tasks/StudyReport.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/CsvTable.h"
-#include "emusim/suitmodel/FileOutput.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/CsvTable.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/Units.h"
 #include "emusim/tasks/SensitivityStudy.h"
 
 #include <algorithm>

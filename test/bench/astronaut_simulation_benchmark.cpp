@@ -5,7 +5,7 @@
 // that does not change with it shows the steps are limited by stability (stiffness), not
 // accuracy. The second is the integrator (see integratorName).
 #include "emusim/humanmodel/Posture.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 #include "emusim/tasks/Astronaut.h"
 
 #include <SimTKmath.h>

@@ -1,9 +1,9 @@
 // Google Benchmark: one suit-torque evaluation (PreisachModel::torque_Nm) with histories of
 // 1, 4, 16 and 64 turning points, bilinear and smooth Everett cells.
 // Run: build/bin/preisach_benchmark   (see README "Performance")
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/suitmodel/MajorLoopFile.h"
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <benchmark/benchmark.h>
 #include <vector>

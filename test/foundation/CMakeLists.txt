@@ -1,5 +1,6 @@
-# Foundation checks: a Release build that includes Simbody must not segfault, and the
-# installed CMake package must be usable by a consumer project.
+# Foundation checks: a Release build that includes Simbody must not segfault, the installed
+# CMake package must be usable by a consumer project (also after the prefix is moved), the
+# README's C++ snippets are the files that consumer builds, and the models lookup keeps its order.
 
 # Built in the same (Release) configuration as everything else; emusim_use_simbody adds -UNDEBUG.
 add_executable(simbody_release_smoke simbody_release_smoke.cpp)
@@ -7,11 +8,15 @@ emusim_use_simbody(simbody_release_smoke)
 emusim_set_warnings(simbody_release_smoke)
 add_test(NAME foundation.simbody_code_built_as_${CMAKE_BUILD_TYPE}_runs COMMAND simbody_release_smoke)
 
-# Install the build tree into a scratch prefix, then configure, build and run a tiny consumer.
+# Install the build tree into a scratch prefix, move the prefix, then configure, build and run
+# a tiny consumer and every README snippet against the moved prefix (run_consumer.cmake).
 add_test(NAME foundation.install_tree_consumer_builds_and_runs
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
+    -DDATADIR=${CMAKE_INSTALL_DATADIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    -DSOURCE_MODELS=${PROJECT_SOURCE_DIR}/models
     -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/test/consumer
     -DCONSUMER_BINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
@@ -22,3 +27,12 @@ add_test(NAME foundation.install_tree_consumer_builds_and_runs
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(foundation.install_tree_consumer_builds_and_runs
   PROPERTIES RUN_SERIAL TRUE)
+
+# The one models-folder lookup: its order in the build tree (the installed case is above).
+emusim_add_test(foundation_tests SOURCES model_files_test.cpp
+  DEPENDS emusim::foundation emusim::suitmodel emusim::humanmodel)
+
+# Every ```cpp block of README.md is a snippet file of test/consumer/snippets, verbatim.
+add_test(NAME foundation.readme_snippets_match_their_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}/README.md
+    ${PROJECT_SOURCE_DIR}/test/consumer/snippets)

@@ -1,12 +1,37 @@
-# cmake -P script: install emusim into PREFIX, build test/consumer against it and run it.
-file(REMOVE_RECURSE ${PREFIX} ${CONSUMER_BINARY})
+# cmake -P script: install emusim into PREFIX, MOVE the prefix to PREFIX-moved (a relocatable
+# install must not remember where it was installed), then build test/consumer and the README
+# snippets against the moved prefix and run them. Checks that the installed library reads the
+# models of the moved prefix (not the source tree), that $EMUSIM_MODELS_DIR still comes first,
+# and that an installed tool runs from the moved prefix.
+set(MOVED ${PREFIX}-moved)
+file(REMOVE_RECURSE ${PREFIX} ${MOVED} ${CONSUMER_BINARY})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "command failed (${rc}): ${ARGN}")
   endif()
 endfunction()
+# Runs a program without EMUSIM_MODELS_DIR (or with it, if given) and returns its stdout.
+function(run_program out models_env)
+  if(models_env)
+    set(env ${CMAKE_COMMAND} -E env EMUSIM_MODELS_DIR=${models_env})
+  else()
+    set(env ${CMAKE_COMMAND} -E env --unset=EMUSIM_MODELS_DIR)
+  endif()
+  execute_process(COMMAND ${env} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE stdout)
+  message("${stdout}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "program failed (${rc}): ${ARGN}")
+  endif()
+  set(${out} "${stdout}" PARENT_SCOPE)
+endfunction()
+
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX})
+file(RENAME ${PREFIX} ${MOVED})
+if(EXISTS ${PREFIX})
+  message(FATAL_ERROR "the prefix was not moved")
+endif()
+
 # The consumer gets the suite's compiler and flags (the sanitizer lane's -fsanitize=... must
 # reach its compile and link, or the link against the instrumented libraries fails).
 set(toolchain)
@@ -14,7 +39,38 @@ if(CXX_COMPILER)
   list(APPEND toolchain -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
 endif()
 run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${CONSUMER_BINARY}
-    -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${PREFIX} ${toolchain}
+    -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${MOVED} ${toolchain}
     "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${CONSUMER_BINARY})
-run(${CONSUMER_BINARY}/emusim_consumer ${PREFIX}/share/emusim/models/emu/elbow.csv)
+
+# The models folder in use is the moved prefix's.
+set(expected "models directory: ${MOVED}/${DATADIR}/emusim/models\n")
+run_program(stdout "" ${CONSUMER_BINARY}/emusim_consumer)
+string(FIND "${stdout}" "${expected}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the installed library does not use the moved prefix's models: expected '${expected}'")
+endif()
+# $EMUSIM_MODELS_DIR comes before the installed folder.
+run_program(stdout "${SOURCE_MODELS}" ${CONSUMER_BINARY}/emusim_consumer)
+string(FIND "${stdout}" "models directory: ${SOURCE_MODELS}\n" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "EMUSIM_MODELS_DIR=${SOURCE_MODELS} was not used first")
+endif()
+
+# Every README snippet runs from the moved prefix.
+include(${CONSUMER_SOURCE}/snippets/snippets.cmake)
+foreach(snippet ${EMUSIM_README_SNIPPETS})
+  get_filename_component(name ${snippet} NAME_WE)
+  message("snippet ${snippet}:")
+  run_program(stdout "" ${CONSUMER_BINARY}/snippet_${name})
+  if(stdout STREQUAL "")
+    message(FATAL_ERROR "snippet ${snippet} printed nothing")
+  endif()
+endforeach()
+
+# An installed tool finds its shared library (RPATH relative to itself) and the moved models.
+run_program(stdout "" ${MOVED}/${BINDIR}/hysteresis_trace --joint elbow --everett 20
+            --output ${CONSUMER_BINARY}/everett.csv)
+if(NOT EXISTS ${CONSUMER_BINARY}/everett.csv)
+  message(FATAL_ERROR "the installed hysteresis_trace wrote nothing")
+endif()

@@ -12,7 +12,7 @@ endif()
 
 function(emusim_fuzz_dependency target out)
   if(target STREQUAL "storage" OR target STREQUAL "urdf")
-    set(${out} emusim::humanmodel PARENT_SCOPE)
+    set(${out} emusim::humanmodel emusim::suitmodel PARENT_SCOPE)
   elseif(target STREQUAL "task_file")
     set(${out} emusim::tasks PARENT_SCOPE)
   else()

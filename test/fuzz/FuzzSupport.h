@@ -4,9 +4,9 @@
 // anything else (a signal, another exception, a sanitizer report, a leak, a timeout) is a
 // finding. The same sources also build with replay_main.cpp, which runs saved inputs under
 // CTest (test/fuzz/regressions).
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Fuzz target: the CSV reader every data file goes through (CsvTable), and every accessor.
 #include "FuzzSupport.h"
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/CsvTable.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   emusim::fuzz::expectCleanRejection([&] {

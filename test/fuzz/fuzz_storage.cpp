@@ -1,6 +1,6 @@
 // Fuzz target: an OpenSim .sto/.mot file (StorageTable), read and written back.
 #include "FuzzSupport.h"
-#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/foundation/StorageTable.h"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the hardening tests.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <functional>
 #include <string>

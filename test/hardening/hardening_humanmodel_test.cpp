@@ -1,12 +1,12 @@
 // Hardening regressions of the astronaut loaders (issue 10): URDF, .sto/.mot, kinematics,
 // model lookup. Each test failed (crashed, hung or asserted) on the code before the fix.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/EmuMassProperties.h"
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/KinematicsTable.h"
-#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/foundation/StorageTable.h"
 #include "emusim/humanmodel/UrdfDescription.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 
 #include "../suitmodel/test_support.h"
 #include "HardeningSupport.h"

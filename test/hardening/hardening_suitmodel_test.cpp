@@ -1,13 +1,13 @@
 // Hardening regressions of the Preisach core (issue 10): inputs that crashed, hung or gave a
 // silent wrong answer. Each test failed (crashed, timed out or asserted) on the code before
 // the fix; the CTest TIMEOUT of this executable is the guard of the hang tests.
-#include "emusim/Error.h"
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/CsvTable.h"
 #include "emusim/suitmodel/MajorLoop.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/suitmodel/TransitionFamily.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include "../suitmodel/test_support.h"
 #include "HardeningSupport.h"

@@ -2,7 +2,7 @@
 // malformed files are rejected.
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/EmuMassProperties.h"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // inverse-dynamics torques recovers the accelerations (astronaut, suited, gravity, passive).
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/InverseDynamicsSolver.h"
 
 #include <catch2/catch.hpp>

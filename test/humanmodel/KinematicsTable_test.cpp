@@ -2,7 +2,7 @@
 // derivatives; bad input rejected with file and line.
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/InverseDynamicsSolver.h"
 #include "emusim/humanmodel/KinematicsTable.h"
 

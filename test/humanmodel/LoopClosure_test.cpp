@@ -2,7 +2,7 @@
 // naming file, line and element.
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/LoopClosure.h"
 
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // PassiveJointLaw: eq. 3.16 inside the range, stiff stops outside (both stop laws), energy.
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/PassiveJointLaw.h"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // astronaut README), degrees converted to radians.
 #include "TestPaths.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/Posture.h"
 
 #include <catch2/catch.hpp>

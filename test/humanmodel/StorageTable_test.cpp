@@ -1,7 +1,7 @@
 // StorageTable: OpenSim storage files round-trip bit-exactly; malformed files are rejected
 // with file and line.
-#include "emusim/Error.h"
-#include "emusim/humanmodel/StorageTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/StorageTable.h"
 
 #include <catch2/catch.hpp>
 

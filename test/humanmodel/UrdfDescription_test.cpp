@@ -3,7 +3,7 @@
 #include "TestPaths.h"
 #include "UrdfFixtures.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/UrdfDescription.h"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
-#include "emusim/Error.h"
-#include "emusim/suitmodel/CsvTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/CsvTable.h"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>

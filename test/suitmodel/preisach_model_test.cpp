@@ -1,4 +1,4 @@
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "test_support.h"
 

@@ -3,7 +3,7 @@
 // formula, no history stack, no wiping logic); (2) a model identified from given reversal
 // curves reproduces those curves.
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "test_support.h"
 

@@ -1,9 +1,9 @@
 #pragma once
 // Shared helpers for the suitmodel tests: shipped model paths, temporary files, builders.
 #include "emusim/suitmodel/MajorLoop.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <cstdio>
 #include <fstream>

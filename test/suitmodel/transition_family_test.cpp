@@ -1,4 +1,4 @@
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/suitmodel/EverettSurface.h"
 #include "emusim/suitmodel/TransitionFamily.h"
 #include "test_support.h"

@@ -2,7 +2,7 @@
 
 #include "emusim/humanmodel/Posture.h"
 #include "emusim/suitmodel/PreisachModel.h"
-#include "emusim/suitmodel/Units.h"
+#include "emusim/foundation/Units.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

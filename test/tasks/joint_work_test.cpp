@@ -1,5 +1,5 @@
 // Joint work (eq. 4.1-4.2) against closed forms: P linear between frames, split at zero crossings.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/JointWork.h"
 
 #include <catch2/catch.hpp>

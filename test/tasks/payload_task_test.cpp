@@ -1,6 +1,6 @@
 // The payload translation task: path, constraints, postures, the inverse-dynamics round trip,
 // energy balance, convergence with the recording interval, symmetry, bad options.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/PayloadTranslationTask.h"
 #include "emusim/tasks/StudyFiles.h"

@@ -1,6 +1,6 @@
 // StaticEquilibrium: a closed-form case (two springs in series closed by a weld) and the
 // Spartan task's equilibrium start (no start-up transient in any condition).
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/PayloadTaskRunner.h"
 #include "emusim/tasks/PayloadTranslationTask.h"
 #include "emusim/tasks/StaticEquilibrium.h"

@@ -1,5 +1,5 @@
 // StudyReport: the totals sum the thesis's joints, premiums on a near-zero base are not formed.
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/StudyReport.h"
 
 #include <catch2/catch.hpp>

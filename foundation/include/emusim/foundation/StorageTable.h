@@ -1,7 +1,7 @@
 #pragma once
 // OpenSim storage files (.sto, .mot): a header of free lines and key=value lines up to
 // "endheader", a tab-separated label line starting with "time", then one row of numbers per
-// frame (notes/field-conventions.md 1.2). Reads the legacy (version=1) and OpenSim-4 (version=3)
+// frame (models/SOURCES.md [S11]). Reads the legacy (version=1) and OpenSim-4 (version=3)
 // headers; writes the legacy format the inverse-dynamics tool writes.
 #include <cstddef>
 #include <string>
@@ -17,8 +17,8 @@ public:
   static StorageTable readFile(const std::string& path);
   static StorageTable parse(const std::string& text, const std::string& sourceName);
 
-  // Writes the whole table to `path` through a temporary file in the same folder and a rename,
-  // so a failure never leaves a partial file under the final name. 17 significant digits.
+  // Writes the whole table to `path` or nothing (writeFileAtomically, FileOutput.h), 17
+  // significant digits (formatFullPrecision, NumberFormat.h); a non-finite value is an error.
   void writeFile(const std::string& path) const;
 
   std::string name;                       // first header line, e.g. "Inverse Dynamics"

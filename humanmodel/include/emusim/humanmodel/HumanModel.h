@@ -5,7 +5,7 @@
 // passive joint impedance force element and uniform gravity. Lookup of bodies by link name and
 // of coordinates by joint name.
 //
-// Mapping URDF -> Simbody (notes/simbody-3.7.md 9.9): revolute and continuous -> Pin about the
+// Mapping URDF -> Simbody (models/SOURCES.md [B8]): revolute and continuous -> Pin about the
 // URDF axis (the axis is rotated onto the pin's z), prismatic -> Slider (axis onto x), fixed ->
 // Weld, floating -> Free, planar -> Planar (plane normal onto z; coordinates rz, x, y). The root
 // link is welded to Ground at the Ground origin. Optionally (default on) a chain of three
@@ -80,8 +80,8 @@ public:
 
   // The bundled astronaut (models/astronaut/astronaut.urdf and its side files).
   static std::unique_ptr<HumanModel> makeAstronaut(const AstronautOptions& options = {});
-  // models/ folder: emusim::modelsDirectory() (ModelFiles.h: $EMUSIM_MODELS_DIR if set and not
-  // empty, else the installed one, else the source tree's); throws if it has no astronaut.
+  // models/ folder: emusim::modelsDirectory() (emusim/foundation/ModelFiles.h, where the one
+  // lookup order is documented); throws if it has no astronaut/astronaut.urdf.
   static std::string findModelsDir();
 
   const UrdfDescription& getDescription() const { return description_; }

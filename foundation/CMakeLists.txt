@@ -1,0 +1,16 @@
+# emusim::foundation: what every emusim library shares (errors, the tools' main(), CSV and
+# OpenSim .sto/.mot tables, atomic file output, number formatting, units, the models-folder
+# lookup). No Simbody, no suit, no astronaut. A shared library: ModelFiles.cpp finds the
+# installed models folder relative to the library's own file (relocatable install).
+emusim_add_library(foundation
+  SOURCES
+    src/CsvTable.cpp
+    src/FileOutput.cpp
+    src/ModelFiles.cpp
+    src/NumberFormat.cpp
+    src/StorageTable.cpp
+  SHARED)
+target_compile_definitions(emusim_foundation PRIVATE
+  EMUSIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  EMUSIM_LIBDIR_TO_MODELS="${EMUSIM_LIBDIR_TO_MODELS}")
+target_link_libraries(emusim_foundation PRIVATE ${CMAKE_DL_LIBS})
