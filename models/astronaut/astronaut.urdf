@@ -5,7 +5,7 @@
      Frames: x anterior, y superior, z right; zero pose = anatomical position.
      Masses, centres of mass, inertias: de Leva (1996) male, segments.csv [M], scaled
      [D]; segment lengths: thesis Appendix E code [M] x stature/1.75 [E];
-     joint limits: ranges of motion of data-sources.md 3.3 (each joint says its source).
+     joint limits: ranges of motion of models/SOURCES.md [S8] (each joint says its source).
      Loop closure (pelvis_r welded to pelvis_l): loop_closures.xml. -->
 <robot name="astronaut">
   <!-- root: the foot restraint, welded to ground; the feet are fixed in it (not modelled, thesis 3.2.1) -->

@@ -379,7 +379,7 @@ class Model:
         w("     Frames: x anterior, y superior, z right; zero pose = anatomical position.")
         w("     Masses, centres of mass, inertias: de Leva (1996) male, segments.csv [M], scaled")
         w("     [D]; segment lengths: thesis Appendix E code [M] x stature/1.75 [E];")
-        w("     joint limits: ranges of motion of data-sources.md 3.3 (each joint says its source).")
+        w("     joint limits: ranges of motion of models/SOURCES.md [S8] (each joint says its source).")
         w("     Loop closure (pelvis_r welded to pelvis_l): loop_closures.xml. -->")
         w('<robot name="astronaut">')
         for name, body, comment in self.links:

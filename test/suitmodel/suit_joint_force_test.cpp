@@ -57,7 +57,7 @@ struct Arm {
   const SuitJointForce* suit = nullptr;
 
   explicit Arm(const SuitJoint& joint, double gravity = 0.0) {
-    // Forearm+hand, de Leva [M] scaled (data-sources.md 2.2): 1.672 kg, CM 0.1825 m, I 0.0225 kg m^2.
+    // Forearm+hand, de Leva [M] scaled (models/SOURCES.md [S6]): 1.672 kg, CM 0.1825 m, I 0.0225 kg m^2.
     const SimTK::MassProperties forearm(1.672, SimTK::Vec3(0.1825, 0, 0),
                                         SimTK::UnitInertia(0.0018, 0.0225, 0.0225).shiftFromCentroid(-SimTK::Vec3(0.1825, 0, 0)));
     elbow = SimTK::MobilizedBody::Pin(matter.Ground(), SimTK::Transform(), SimTK::Body::Rigid(forearm), SimTK::Transform());

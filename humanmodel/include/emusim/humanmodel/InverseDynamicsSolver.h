@@ -5,7 +5,7 @@
 // computed with SimbodyMatterSubsystem::calcResidualForceIgnoringConstraints (the operator
 // OpenSim's inverse-dynamics tool uses). Loop-closure constraints and any other force elements
 // of the system are not included: the split of loads across a closed loop is a modelling choice
-// left to the caller (notes/simbody-3.7.md section 6).
+// left to the caller (models/SOURCES.md [B6]).
 //
 // One State is kept and reused; solve() does not allocate (buffers sized at construction).
 #include "emusim/humanmodel/HumanModel.h"

@@ -14,8 +14,8 @@
 //
 // Stage choices: the history variable invalidates Stage::Velocity, not Dynamics, because the
 // reversal witness (a Velocity-stage trigger) depends on the history's direction and Simbody
-// caches trigger values at that stage. dependsOnlyOnPositions() stays false (notes/simbody-3.7.md
-// section 0 #3: true would cache the force at Position stage and miss history changes).
+// caches trigger values at that stage. dependsOnlyOnPositions() stays false (models/SOURCES.md
+// [B3]: true would cache the force at Position stage and miss history changes).
 #include "emusim/suitmodel/SuitJoint.h"
 
 #include <Simbody.h>

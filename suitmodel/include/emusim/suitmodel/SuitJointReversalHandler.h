@@ -15,7 +15,7 @@ class SuitJointForce;
 class SuitJointReversalHandler : public SimTK::TriggeredEventHandler {
 public:
   static constexpr double kWitnessOffset_radPerS = 1e-9;
-  // localizationWindow: Simbody's relative event-time window (see notes/simbody-3.7.md section 2).
+  // localizationWindow: Simbody's relative event-time window (see models/SOURCES.md [B4]).
   SuitJointReversalHandler(const SuitJointForce& force, double localizationWindow = 1e-6);
   SimTK::Real getValue(const SimTK::State& state) const override;
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;

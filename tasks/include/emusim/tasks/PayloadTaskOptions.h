@@ -23,8 +23,8 @@ struct PayloadTaskOptions {
   // Thesis eq. 3.16: 0.25 m in 10 s, sinusoidal velocity, pulled straight toward the astronaut
   // (-x, posterior) in the horizontal plane ("0 deg with respect to inertial space").
   PayloadPath path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.25, 10.0);
-  double payloadMass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (data-sources.md 5)
-  SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (data-sources.md 5)
+  double payloadMass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (models/SOURCES.md [S10])
+  SimTK::Vec3 payloadSize_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (models/SOURCES.md [S10])
   double payloadInertiaScale = 1.0;               // multiplies the box's inertia only (sensitivity)
   double recordInterval_s = 0.01;                 // states recorded every 10 ms (at most 100000 frames)
   double integratorAccuracy = 1e-6;               // Runge-Kutta-Merson relative accuracy
