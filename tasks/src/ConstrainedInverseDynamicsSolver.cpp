@@ -1,6 +1,6 @@
 #include "emusim/tasks/ConstrainedInverseDynamicsSolver.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <Eigen/Dense>
 

@@ -1,6 +1,6 @@
 #include "emusim/tasks/HandwheelTask.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/AxisMotion.h"
 
 #include <cmath>

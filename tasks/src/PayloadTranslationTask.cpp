@@ -1,6 +1,6 @@
 #include "emusim/tasks/PayloadTranslationTask.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/PathMotion.h"
 
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "emusim/tasks/SceneBuilder.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/humanmodel/Posture.h"
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/foundation/ModelFiles.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
 
 #include <chrono>

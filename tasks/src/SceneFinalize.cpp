@@ -2,7 +2,7 @@
 // suit's initial histories and the equilibrium start.
 #include "emusim/tasks/SceneBuilder.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
 
 #include <chrono>
@@ -64,7 +64,7 @@ void SceneBuilder::assemble() {
 
 // Rigid lower body: ankles, knees, hips and lumbar locked, with the task's own locks. The
 // pelvis loop is then made of locked mobilizers only, whose multipliers Simbody leaves
-// undefined (NaN; models/SOURCES.md): the loop carries no information while locked.
+// undefined (NaN; models/SOURCES.md [B5]): the loop carries no information while locked.
 void SceneBuilder::lockForCondition(SimTK::State& state) const {
   const HumanModel& m = scene_->human();
   std::set<SimTK::MobilizedBodyIndex> locked;

@@ -1,7 +1,8 @@
 #include "emusim/tasks/SensitivityStudy.h"
 
-#include "emusim/Error.h"
-#include "emusim/suitmodel/FileOutput.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
 #include "emusim/tasks/TaskBatch.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "emusim/tasks/TaskBatch.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/TaskRunner.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "emusim/tasks/TaskCondition.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <algorithm>
 

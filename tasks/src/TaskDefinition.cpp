@@ -1,6 +1,6 @@
 #include "emusim/tasks/TaskDefinition.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/HandwheelTask.h"
 #include "emusim/tasks/ModuleExtractionTask.h"
 #include "emusim/tasks/PayloadTranslationTask.h"

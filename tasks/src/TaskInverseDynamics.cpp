@@ -3,7 +3,7 @@
 
 #include "FrameStepper.h"
 #include "TaskSnapshot.h"
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/ConstrainedInverseDynamicsSolver.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
 

@@ -1,6 +1,6 @@
 #include "emusim/tasks/TaskOptions.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <cmath>
 #include <sstream>

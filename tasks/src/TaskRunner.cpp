@@ -2,7 +2,7 @@
 
 #include "FrameStepper.h"
 #include "TaskSnapshot.h"
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 
 #include <chrono>
 #include <cmath>

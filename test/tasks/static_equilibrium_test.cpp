@@ -1,6 +1,6 @@
 // StaticEquilibrium: a closed-form case (two springs in series closed by a weld) and the
 // Spartan task's equilibrium start (no start-up transient in any condition).
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/StaticEquilibrium.h"

@@ -12,8 +12,8 @@
 namespace emusim {
 
 struct PayloadParameters {
-  double mass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (models/SOURCES.md)
-  SimTK::Vec3 size_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (models/SOURCES.md)
+  double mass_kg = 1200.0;                 // [M] Schaffner et al. 1997 (models/SOURCES.md [S10])
+  SimTK::Vec3 size_m{2.0, 1.2, 1.2};       // [E] equivalent uniform box (models/SOURCES.md [S10])
   double inertiaScale = 1.0;               // multiplies the box's inertia only (sensitivity)
   // Thesis eq. 3.16: 0.25 m in 10 s, sinusoidal velocity, pulled straight toward the astronaut
   // (-x, posterior) in the horizontal plane ("0 deg with respect to inertial space").

@@ -1,34 +1,17 @@
-#include "emusim/suitmodel/ModelFiles.h"
+#include "emusim/suitmodel/MajorLoopFile.h"
 
-#include "emusim/Error.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ModelFiles.h"
 
-#include <cstdlib>
-#include <fstream>
 #include <vector>
 
 namespace emusim {
 namespace {
-bool exists(const std::string& path) { return std::ifstream(path).good(); }
-
 const std::vector<std::string>& knownJoints() {
   static const std::vector<std::string> joints{"elbow", "shoulder", "knee", "ankle"};
   return joints;
 }
 }  // namespace
-
-std::string modelsDirectory() {
-  if (const char* env = std::getenv("EMUSIM_MODELS_DIR"); env && *env) return env;
-  if (exists(std::string(EMUSIM_INSTALL_MODELS_DIR) + "/emu/elbow.csv")) return EMUSIM_INSTALL_MODELS_DIR;
-  return EMUSIM_SOURCE_MODELS_DIR;
-}
-
-std::string modelFile(const std::string& relativePath) {
-  const std::string path = modelsDirectory() + "/" + relativePath;
-  if (!exists(path))
-    throw Error("model file '" + relativePath + "' not found at " + path +
-                " (set EMUSIM_MODELS_DIR to the models directory)");
-  return path;
-}
 
 std::string majorLoopFileForJoint(const std::string& joint) {
   const bool isPath = joint.find('/') != std::string::npos ||
