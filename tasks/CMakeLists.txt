@@ -5,6 +5,7 @@ emusim_add_library(tasks
   SOURCES
     src/Astronaut.cpp
     src/ConstrainedInverseDynamicsSolver.cpp
+    src/EnergyBalance.cpp
     src/FrameStepper.cpp
     src/HandwheelTask.cpp
     src/JointWork.cpp
@@ -33,3 +34,5 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(emusim_tasks PRIVATE Eigen3::Eigen)
 find_package(Threads REQUIRED)
 target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # TaskBatch's thread pool
+
+emusim_add_tool(emusim_task SOURCES tools/emusim_task.cpp DEPENDS emusim::tasks)

@@ -59,7 +59,7 @@ StorageTable storage(const TaskResult& r, const std::string& name, bool degrees,
   t.name = name;
   t.inDegrees = degrees;
   t.inDegreesGiven = true;
-  t.description = {"emusim payload translation task, condition " + r.condition, note};
+  t.description = {"emusim task " + r.task + ", condition " + r.condition, note};
   t.labels.push_back("time");
   for (const std::string& c : r.coordinates) t.labels.push_back(c + suffix);
   for (std::size_t f = 0; f < r.time_s.size(); ++f) {

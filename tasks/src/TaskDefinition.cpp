@@ -97,6 +97,7 @@ std::shared_ptr<const Task> handwheelTask(const TaskFile& f, const std::string& 
                    {"turn_angle", "deg", true},    {"turn_duration", "s", true},    {"bearing_damping", "N m s/rad", true}}));
   HandwheelParameters p;
   p.hand = f.text("hand");
+  if (p.hand != "r_hand" && p.hand != "l_hand") throw Error(f.where("hand") + ": unknown hand (known: r_hand, l_hand)");
   p.radius_m = f.number("wheel_radius");
   p.mass_kg = f.number("wheel_mass");
   p.axis_G = vec(f, "wheel_axis");

@@ -131,13 +131,20 @@ void TaskRunner::recordFrame(const SimTK::State& rec, TaskResult& r, std::vector
   SimTK::Vector_<SimTK::Vec3> particles;
   SimTK::Vector_<SimTK::SpatialVec> body;
   SimTK::Vector mobility;
+  double power = 0;
   const auto add = [&](const SimTK::Force& force) {
     force.calcForceContribution(rec, body, particles, mobility);
     snap.loadBody += body;
     snap.loadMobility += mobility;
+    power += ~mobility * rec.getU();
+    for (SimTK::MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b) {
+      const SimTK::SpatialVec& V = matter.getMobilizedBody(b).getBodyVelocity(rec);
+      power += ~body[b][0] * V[0] + ~body[b][1] * V[1];  // moment . angular velocity + force . velocity
+    }
   };
   add(m.getGravity());
   for (SimTK::ForceIndex f : scene_->loads()) add(m.getForces().getForce(f));
+  r.environmentPower_W.push_back(power);
   snaps.push_back(std::move(snap));
   r.kineticEnergy_J.push_back(system.calcKineticEnergy(rec));
   r.suitWork_J.push_back(suitWork);

@@ -21,3 +21,11 @@ add_test(NAME examples.plot_spartan_payload_fixture
 # the column, and no figure drawn (every input is checked first).
 add_test(NAME examples.plot_spartan_payload_fixture_missing_column
   COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad' && cp -r '${PROJECT_SOURCE_DIR}/test/data/spartan_fixture' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad' && sed -i 's/,r_elbow_hysteresis_torque_Nm,/,r_elbow_hysteresis_Nm,/' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad/rigid_suited/suit_joints.csv' && { /usr/bin/python3 '${PROJECT_SOURCE_DIR}/examples/plot_spartan_payload.py' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad' >/dev/null 2>'${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad.err'; test $? -eq 1; } && test $(wc -l < '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad.err') -eq 1 && grep -q '^error: .*suit_joints.csv: missing column(s) r_elbow_hysteresis_torque_Nm$' '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad.err' && test ! -e '${CMAKE_CURRENT_BINARY_DIR}/spartan_fixture_bad/figures'")
+
+# One executable runs any task file: the three shipped tasks, checked, and bad task files.
+if(TARGET emusim_task)
+  add_test(NAME examples.emusim_task_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emusim_task_test.sh $<TARGET_FILE:emusim_task>
+            ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task)
+  set_tests_properties(examples.emusim_task_files PROPERTIES TIMEOUT 600)
+endif()

@@ -39,6 +39,7 @@ struct TaskResult {
   std::vector<double> kineticEnergy_J;         // human + suit + environment
   std::vector<double> passiveElasticEnergy_J;  // of the passive joint law
   std::vector<double> suitWork_J;              // work done on the suit so far (all suit joints)
+  std::vector<double> environmentPower_W;      // power of the loads other than the suit (gravity, environment forces) on the system
   // The suit joints' own share, [frame][suit joint] (suited runs only; empty otherwise):
   // suit angle theta and its rate, hysteresis torque f, damping torque c*thetadot (both in the
   // suit angle's sense: positive resists increasing theta) and the work the astronaut has done

@@ -1,0 +1,206 @@
+// emusim_task: runs any task file under its conditions and writes, per condition, the motion
+// (.mot), the inverse-dynamics joint torques (.sto), cumulative joint work, the reported points
+// and the suit's share; and for the whole run summary.csv (work and torque range per condition
+// and coordinate) and checks.csv (drive, grasps, constraints, residual, energy balance, replay).
+// The output is built in DIR.tmp-PID and moved into place when complete.
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/Units.h"
+#include "emusim/tasks/EnergyBalance.h"
+#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/StudyFiles.h"
+#include "emusim/tasks/TaskBatch.h"
+#include "emusim/tasks/TaskDefinition.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using emusim::UsageError;
+
+const char* kUsage =
+    "usage: emusim_task --task FILE --output DIR [--conditions C1,C2,...] [--jobs N] [--interval S] [--replay]\n"
+    "  --task FILE        a task file (models/tasks/*.csv), or the name of a shipped one (e.g. handwheel)\n"
+    "  --output DIR       folder to write (created; replaced only if an earlier emusim_task wrote it)\n"
+    "  --conditions LIST  rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited (default: the file's)\n"
+    "  --jobs N           threads (default: all cores)\n"
+    "  --interval S       recording interval in s, in (0, 0.01] (default 0.01)\n"
+    "  --replay           also run the ID -> FD round trip of every condition (checks.csv)\n";
+const char* kMarker = ".emusim-task";
+
+struct Arguments {
+  std::string task, output;
+  std::vector<std::string> conditions;
+  int jobs = std::max(1u, std::thread::hardware_concurrency());
+  double interval_s = 0.01;
+  bool replay = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+double number(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end) throw UsageError{flag + " needs a number, got '" + v + "'"};
+  return x;
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError{f + " needs a value"};
+      return argv[++i];
+    };
+    if (f == "--help" || f == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (f == "--task") a.task = value();
+    else if (f == "--output") a.output = value();
+    else if (f == "--conditions") a.conditions = split(value());
+    else if (f == "--jobs") {
+      const double n = number(f, value());
+      if (n < 1 || n > 64 || n != static_cast<int>(n)) throw UsageError{"--jobs must be an integer in [1, 64]"};
+      a.jobs = static_cast<int>(n);
+    } else if (f == "--interval") a.interval_s = number(f, value());
+    else if (f == "--replay") a.replay = true;
+    else throw UsageError{"unknown option '" + f + "'"};
+  }
+  if (a.task.empty()) throw UsageError{"--task FILE is required"};
+  if (a.output.empty()) throw UsageError{"--output DIR is required"};
+  return a;
+}
+
+// A shipped task's name, or a path.
+std::string taskPath(const std::string& task) {
+  if (task.find('/') != std::string::npos || task.find(".csv") != std::string::npos) return task;
+  return emusim::modelFile("tasks/" + task + ".csv");
+}
+
+// DIR may be replaced only if it is absent, empty, or written by emusim_task before.
+void checkReplaceable(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw emusim::Error(dir.string() + " exists and is not a folder");
+  if (fs::is_empty(dir, ec) || fs::exists(dir / kMarker, ec)) return;
+  throw emusim::Error(dir.string() + " exists and was not written by emusim_task; it is left as it is: choose another --output");
+}
+
+std::string summaryCsv(const std::vector<emusim::TaskRun>& runs) {
+  std::string s = "condition,coordinate,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,initial_angle_deg,final_angle_deg\n";
+  for (const emusim::TaskRun& run : runs) {
+    const emusim::TaskResult& r = run.result;
+    for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
+      std::vector<double> tau, speed;
+      for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+        tau.push_back(r.jointTorque_Nm[f][i]);
+        speed.push_back(r.u_radPerS[f][i]);
+      }
+      const emusim::JointWork w = emusim::calcJointWork(r.time_s, tau, speed);
+      const auto [lo, hi] = std::minmax_element(tau.begin(), tau.end());
+      const double values[] = {w.work_J, w.positiveWork_J, w.negativeWork_J, *hi, *lo,
+                               r.q_rad.front()[i] * emusim::kDegPerRad, r.q_rad.back()[i] * emusim::kDegPerRad};
+      s += r.condition + "," + r.coordinates[i];
+      for (double v : values) {
+        emusim::checkResultFinite(v, "summary of " + r.condition + " " + r.coordinates[i]);
+        s += "," + emusim::formatFullPrecision(v);
+      }
+      s += "\n";
+    }
+  }
+  return s;
+}
+
+double maxOf(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+std::string checksCsv(const std::vector<emusim::TaskRun>& runs) {
+  std::string s = "condition,drive,drive_unit,drive_final,drive_target,max_grasp_error_m,max_constraint_error,"
+                  "max_unactuated_residual,joint_work_J,kinetic_energy_change_J,suit_work_J,environment_work_J,"
+                  "energy_residual_J,replay_max_angle_error_deg\n";
+  for (const emusim::TaskRun& run : runs) {
+    const emusim::TaskResult& r = run.result;
+    const emusim::EnergyBalance e = emusim::calcEnergyBalance(r);
+    const double values[] = {r.driveProgress.back(), r.driveTarget, maxOf(r.graspError_m), maxOf(r.constraintError),
+                             maxOf(r.unactuatedResidual), e.jointWork_J, e.kineticEnergyChange_J, e.suitWork_J,
+                             e.environmentWork_J, e.residual_J, run.replayMaxAngleError_deg};
+    s += r.condition + "," + r.driveName + "," + r.driveUnit;
+    for (double v : values) {
+      emusim::checkResultFinite(v, "checks of " + r.condition);
+      s += "," + emusim::formatFullPrecision(v);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+int run(int argc, char** argv) {
+  const Arguments a = parse(argc, argv);
+  const emusim::TaskDefinition def = emusim::loadTaskFile(taskPath(a.task));
+  const std::vector<std::string> conditions = a.conditions.empty() ? def.conditions : a.conditions;
+  std::vector<emusim::TaskJob> jobs;
+  for (const std::string& c : conditions) {
+    emusim::TaskOptions o;
+    o.condition = emusim::TaskCondition::fromName(c);
+    o.recordInterval_s = a.interval_s;
+    jobs.push_back({def.task, o});
+  }
+  const fs::path target(a.output);
+  checkReplaceable(target);
+  std::cout << "task " << def.task->name() << " (" << def.type << ", " << def.file << "): " << conditions.size()
+            << " condition(s) on " << a.jobs << " thread(s)\n";
+  const std::vector<emusim::TaskRun> runs =
+      emusim::runTasks(jobs, a.jobs, a.replay, [&](std::size_t k, const emusim::TaskRun& r) {
+        std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", conditions[k].c_str(),
+                    r.result.integratorSteps, r.result.simulationWall_s, r.result.inverseDynamicsWall_s);
+        std::fflush(stdout);
+      });
+  const std::string summary = summaryCsv(runs), checks = checksCsv(runs);  // non-finite: an error, nothing written
+  std::error_code ec;
+  fs::create_directories(target.parent_path().empty() ? fs::path(".") : target.parent_path(), ec);
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the temporary folder");
+  try {
+    for (const emusim::TaskRun& r : runs) {
+      fs::create_directory(tmp / r.result.condition, ec);
+      emusim::writeConditionFiles(r.result, (tmp / r.result.condition).string());
+    }
+    emusim::writeFileAtomically((tmp / "summary.csv").string(), summary);
+    emusim::writeFileAtomically((tmp / "checks.csv").string(), checks);
+    emusim::writeFileAtomically((tmp / kMarker).string(), "Written by emusim_task from " + def.file + "\n");
+    fs::remove_all(target, ec);
+    fs::rename(tmp, target);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  std::cout << "wrote " << target.string() << "/summary.csv, checks.csv and one folder per condition\n" << checks;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# emusim_task on each shipped task file: every condition's files are written, the drive reaches
+# its target, the grasps and constraints hold, nothing is left on the environment, and the energy
+# balance and the ID -> FD round trip close. Then bad task files: one clear error naming the
+# file, row and value, exit 1, nothing written.
+# Usage: emusim_task_test.sh EMUSIM_TASK MODELS_DIR WORK_DIR
+set -euo pipefail
+tool=$1 models=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+
+check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
+  local task=$1 conditions=$2 energy=$3 replay=$4 out="$work/$(basename "$1" .csv)"
+  "$tool" --task "$task" --output "$out" --conditions "$conditions" --replay > "$out.log"
+  test -f "$out/.emusim-task"
+  for c in ${conditions//,/ }; do
+    for f in coordinates.mot inverse_dynamics.sto cumulative_work.csv stick_points.csv; do test -s "$out/$c/$f"; done
+  done
+  # Columns: 4 drive_final, 5 drive_target, 6 grasp error (m), 7 constraint error, 8 residual,
+  # 13 energy residual (J), 14 replay error (deg).
+  awk -F, -v energy="$energy" -v replay="$replay" 'NR > 1 {
+    d = $4 - $5; if (d < 0) d = -d
+    e = $13; if (e < 0) e = -e
+    if (d > 1e-9 || $6 > 1e-8 || $7 > 1e-8 || $8 > 1e-6 || e > energy || $14 > replay || $14 < 0) {
+      print "check failed: " $0; bad = 1 }
+    n++ } END { exit bad || n == 0 }' "$out/checks.csv"
+}
+# Tolerances: the constraint tolerance is 1e-10 (grasps within 1e-8 m); the drive is exact; the
+# energy residual and the replay error are the frames' discretization (10 ms), measured when this
+# test was written: Spartan and module below 2e-5 J and 3e-4 deg; the handwheel's free redundant
+# arm, rigid, 6.5e-3 J and 0.17 deg (they fall 3x and 4x per halving of the interval).
+check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
+check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
+check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-2 0.3
+
+# Bad task files: each one error line, exit 1, no output folder.
+bad() {  # expected-message-fragment, then the file's body
+  local expect=$1 file="$work/bad.csv"
+  printf '%s' "$2" > "$file"
+  if "$tool" --task "$file" --output "$work/bad_out" > /dev/null 2> "$work/bad.err"; then echo "accepted: $2"; exit 1; fi
+  test "$(wc -l < "$work/bad.err")" -eq 1 || { cat "$work/bad.err"; exit 1; }
+  grep -qF -- "$expect" "$work/bad.err" || { echo "expected '$expect', got: $(cat "$work/bad.err")"; exit 1; }
+  test ! -e "$work/bad_out"
+}
+head='parameter,value,unit,source
+'
+body=$(grep -v '^#' "$models/tasks/handwheel.csv" | tail -n +2)
+bad "bad.csv:2: parameter 'task_type' = 'crane' is not a known task type" "${head}task_type,crane,-,x
+"
+bad "missing parameter 'wheel_radius'" "${head}$(echo "$body" | grep -v '^wheel_radius')
+"
+bad "bad.csv:5: parameter 'hand' = 'x_hand'" "${head}$(echo "$body" | sed 's/^hand,r_hand/hand,x_hand/')
+"
+bad "parameter 'locks' = 'r_elbow_flexion nonsense'" "${head}${body}
+locks,r_elbow_flexion nonsense,-,x
+"
+bad "unreachable target" "${head}$(echo "$body" | sed 's/^knob_direction_x,1,1/knob_direction_x,-1,1/')
+"
+bad "unit must be 'deg'" "${head}$(echo "$body" | sed 's/^turn_angle,90,deg/turn_angle,90,rad/')
+"
+bad "parameter 'driven_body' = 'payload': a handwheel task drives the wheel" "${head}$(echo "$body" | sed 's/^driven_body,wheel/driven_body,payload/')
+"
+echo "emusim_task: 3 task files run and checked, 7 bad task files rejected"
