@@ -36,3 +36,4 @@ find_package(Threads REQUIRED)
 target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # TaskBatch's thread pool
 
 emusim_add_tool(emusim_task SOURCES tools/emusim_task.cpp DEPENDS emusim::tasks)
+install(FILES tools/plot_task.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

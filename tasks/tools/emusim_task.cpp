@@ -15,6 +15,8 @@
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,12 +34,14 @@ using emusim::UsageError;
 
 const char* kUsage =
     "usage: emusim_task --task FILE --output DIR [--conditions C1,C2,...] [--jobs N] [--interval S] [--replay]\n"
+    "                   [--no-figures]\n"
     "  --task FILE        a task file (models/tasks/*.csv), or the name of a shipped one (e.g. handwheel)\n"
     "  --output DIR       folder to write (created; replaced only if an earlier emusim_task wrote it)\n"
     "  --conditions LIST  rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited (default: the file's)\n"
     "  --jobs N           threads (default: all cores)\n"
     "  --interval S       recording interval in s, in (0, 0.01] (default 0.01)\n"
-    "  --replay           also run the ID -> FD round trip of every condition (checks.csv)\n";
+    "  --replay           also run the ID -> FD round trip of every condition (checks.csv)\n"
+    "  --no-figures       do not draw DIR/figures (plot_task.py, matplotlib)\n";
 const char* kMarker = ".emusim-task";
 
 struct Arguments {
@@ -46,6 +50,7 @@ struct Arguments {
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   double interval_s = 0.01;
   bool replay = false;
+  bool figures = true;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -83,6 +88,7 @@ Arguments parse(int argc, char** argv) {
       a.jobs = static_cast<int>(n);
     } else if (f == "--interval") a.interval_s = number(f, value());
     else if (f == "--replay") a.replay = true;
+    else if (f == "--no-figures") a.figures = false;
     else throw UsageError{"unknown option '" + f + "'"};
   }
   if (a.task.empty()) throw UsageError{"--task FILE is required"};
@@ -103,6 +109,28 @@ void checkReplaceable(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) throw emusim::Error(dir.string() + " exists and is not a folder");
   if (fs::is_empty(dir, ec) || fs::exists(dir / kMarker, ec)) return;
   throw emusim::Error(dir.string() + " exists and was not written by emusim_task; it is left as it is: choose another --output");
+}
+
+// plot_task.py beside the models: the source tree's tasks/tools, or share/emusim when installed.
+std::string plotScript() {
+  const fs::path models(emusim::modelsDirectory());
+  for (const fs::path& p : {models.parent_path() / "tasks" / "tools" / "plot_task.py", models.parent_path() / "plot_task.py"})
+    if (fs::exists(p)) return p.string();
+  throw emusim::Error("plot_task.py not found beside " + models.string() + " (use --no-figures to skip the figures)");
+}
+
+// Runs the figures script on the output folder; its error line is passed on.
+void drawFigures(const std::string& folder) {
+  const std::string python = "/usr/bin/python3", script = plotScript();
+  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                          const_cast<char*>(folder.c_str()), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw emusim::Error("cannot start " + python + " for the figures (use --no-figures to skip them)");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw emusim::Error("the figures script failed (" + script + "); nothing written (use --no-figures to skip the figures)");
 }
 
 std::string summaryCsv(const std::vector<emusim::TaskRun>& runs) {
@@ -190,6 +218,7 @@ int run(int argc, char** argv) {
     }
     emusim::writeFileAtomically((tmp / "summary.csv").string(), summary);
     emusim::writeFileAtomically((tmp / "checks.csv").string(), checks);
+    if (a.figures) drawFigures(tmp.string());
     emusim::writeFileAtomically((tmp / kMarker).string(), "Written by emusim_task from " + def.file + "\n");
     fs::remove_all(target, ec);
     fs::rename(tmp, target);
