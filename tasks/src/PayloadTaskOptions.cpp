@@ -2,9 +2,9 @@
 
 namespace emusim {
 
-PayloadTaskOptions PayloadTaskOptions::withCondition(const std::string& condition) const {
+PayloadTaskOptions PayloadTaskOptions::withCondition(const std::string& name) const {
   PayloadTaskOptions o = *this;
-  o.condition = TaskCondition::fromName(condition);
+  o.condition = TaskCondition::fromName(name);
   return o;
 }
 

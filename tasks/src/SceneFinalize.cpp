@@ -5,6 +5,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -23,7 +24,10 @@ std::unique_ptr<const Scene> SceneBuilder::finalize() {
   assemble();
   scene_->astronaut_->initializeSuit(scene_->initial_);
   scene_->startShift_rad_.assign(m.getCoordinates().size(), 0.0);
-  if (options_.equilibriumStart && condition().lowerBody == LowerBody::Compliant) settleToEquilibrium();
+  // Rigid: the coordinates not locked settle too, unless the task holds some (the holds are
+  // velocity constraints, and a held arm is posed by the task, as the thesis's rigid IK did).
+  const bool settle = condition().lowerBody == LowerBody::Compliant || scene_->holds_.empty();
+  if (options_.equilibriumStart && settle) settleToEquilibrium();
   m.getSystem().realize(scene_->initial_, SimTK::Stage::Position);
   const SimTK::MobilizedBody& driven = m.getMatter().getMobilizedBody(scene_->drive_.body);
   scene_->driveStart_G = driven.getBodyOriginLocation(scene_->initial_);
@@ -89,6 +93,7 @@ void SceneBuilder::settleToEquilibrium() {
   std::vector<SimTK::QIndex> freeQ;
   std::vector<SimTK::UIndex> freeU;
   for (const HumanModel::Coordinate& c : m.getCoordinates()) {
+    if (std::find(scene_->locked_.begin(), scene_->locked_.end(), c.mobod) != scene_->locked_.end()) continue;
     if (!c.hasScalarQ) throw Error(what() + ": coordinate '" + c.name + "' is not a scalar angle (equilibrium start)");
     freeQ.push_back(c.q);
     freeU.push_back(c.u);
@@ -115,7 +120,9 @@ void SceneBuilder::settleToEquilibrium() {
   } catch (const Error& e) {
     throw Error(what() + ": no equilibrium start found from the initial posture (" + e.what() + ")");
   }
-  for (std::size_t i = 0; i < freeQ.size(); ++i) scene_->startShift_rad_[i] = initial.getQ()[freeQ[i]] - startQ[freeQ[i]];
+  const auto& coords = m.getCoordinates();
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    if (coords[i].hasScalarQ) scene_->startShift_rad_[i] = initial.getQ()[coords[i].q] - startQ[coords[i].q];
 }
 
 double Scene::driveProgress(const SimTK::State& s) const {

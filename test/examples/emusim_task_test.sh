@@ -25,12 +25,13 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
     n++ } END { exit bad || n == 0 }' "$out/checks.csv"
 }
 # Tolerances: the constraint tolerance is 1e-10 (grasps within 1e-8 m); the drive is exact; the
-# energy residual and the replay error are the frames' discretization (10 ms), measured when this
-# test was written: Spartan and module below 2e-5 J and 3e-4 deg; the handwheel's free redundant
-# arm, rigid, 6.5e-3 J and 0.17 deg (they fall 3x and 4x per halving of the interval).
+# energy residual and the replay error are the frames' discretization (10 ms): measured when this
+# test was written, below 2e-5 J and 3e-4 deg for every task and condition (1e-4 J, 1e-2 deg
+# here). Before the rigid condition's free arm started in equilibrium, the handwheel's rigid run
+# gave 6.5e-3 J and 0.17 deg: a start-up transient, which this test would now catch.
 check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
 check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
-check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-2 0.3
+check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
 
 # Bad task files: each one error line, exit 1, no output folder.
 bad() {  # expected-message-fragment, then the file's body

@@ -6,4 +6,5 @@
 # To add a snippet: put the file here, add its name below, paste it into README.md.
 set(EMUSIM_README_SNIPPETS
   suit_torque.cpp
-  suited_astronaut.cpp)
+  suited_astronaut.cpp
+  new_task.cpp)

@@ -14,7 +14,7 @@ struct PayloadTaskOptions : TaskOptions {
   // The task these options describe.
   std::shared_ptr<const Task> makeTask() const { return std::make_shared<PayloadTranslationTask>(payload); }
   // The same options under another condition ("rigid_suited", ...); throws for an unknown name.
-  PayloadTaskOptions withCondition(const std::string& condition) const;
+  PayloadTaskOptions withCondition(const std::string& name) const;
 };
 
 }  // namespace emusim

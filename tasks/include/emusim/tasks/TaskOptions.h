@@ -20,8 +20,9 @@ struct TaskOptions {
   // Start from static equilibrium (default): with a compliant lower body the initial posture is
   // only the initial guess of a static solve (StaticEquilibrium.h) of the whole body, the task's
   // environment held at its start, under the passive joints and the suit; the motion then starts
-  // with no start-up transient. false: start in the posture as it is. No effect with a rigid
-  // lower body.
+  // with no start-up transient. false: start in the posture as it is. With a rigid lower body
+  // the coordinates not locked settle the same way, unless the task holds some (the Spartan
+  // task's rigid arms are posed by the hand path and the holds: no effect there).
   bool equilibriumStart = true;
   std::string postureFile;          // empty: models/astronaut/initial_posture.xml
   std::string suitFile;             // empty: models/emu/suit.csv
