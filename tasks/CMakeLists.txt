@@ -28,6 +28,7 @@ emusim_add_library(tasks
     src/TaskInverseDynamics.cpp
     src/TaskOptions.cpp
     src/TaskRunner.cpp
+    src/TaskWork.cpp
   DEPENDS emusim::humanmodel emusim::suitjoint
   SIMBODY)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -10,7 +10,7 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
-#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/TaskWork.h"
 #include "emusim/tasks/StudyFiles.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
@@ -138,14 +138,13 @@ std::string summaryCsv(const std::vector<emusim::TaskRun>& runs) {
   for (const emusim::TaskRun& run : runs) {
     const emusim::TaskResult& r = run.result;
     for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
-      std::vector<double> tau, speed;
-      for (std::size_t f = 0; f < r.time_s.size(); ++f) {
-        tau.push_back(r.jointTorque_Nm[f][i]);
-        speed.push_back(r.u_radPerS[f][i]);
+      const emusim::JointWork w = emusim::coordinateWork(r, i);
+      double lo = r.jointTorque_Nm.front()[i], hi = lo;
+      for (const auto& frame : r.jointTorque_Nm) {
+        lo = std::min(lo, frame[i]);
+        hi = std::max(hi, frame[i]);
       }
-      const emusim::JointWork w = emusim::calcJointWork(r.time_s, tau, speed);
-      const auto [lo, hi] = std::minmax_element(tau.begin(), tau.end());
-      const double values[] = {w.work_J, w.positiveWork_J, w.negativeWork_J, *hi, *lo,
+      const double values[] = {w.work_J, w.positiveWork_J, w.negativeWork_J, hi, lo,
                                r.q_rad.front()[i] * emusim::kDegPerRad, r.q_rad.back()[i] * emusim::kDegPerRad};
       s += r.condition + "," + r.coordinates[i];
       for (double v : values) {

@@ -4,6 +4,7 @@
 #include <emusim/tasks/EnergyBalance.h>
 #include <emusim/tasks/PathMotion.h>
 #include <emusim/tasks/TaskRunner.h>
+#include <emusim/tasks/TaskWork.h>
 
 #include <cmath>
 #include <iostream>
@@ -43,9 +44,9 @@ int main() {
     options.condition = emusim::TaskCondition::fromName(condition);
     const emusim::TaskRunner runner(task, options);  // builds and finalizes the scene
     const emusim::TaskResult result = runner.run();    // kinematic phase, then inverse dynamics
-    const emusim::EnergyBalance e = emusim::calcEnergyBalance(result);
-    std::cout << condition << ": joint work " << e.jointWork_J << " J, done on the suit " << e.suitWork_J
-              << " J, caddy moved " << result.driveProgress.back() << " m\n";
+    const emusim::EnergyBalance energy = emusim::calcEnergyBalance(result);
+    std::cout << condition << ": joint work " << emusim::totalJointWork_J(result) << " J (sum of integral |P| dt), "
+              << energy.suitWork_J << " J of it done on the suit; caddy moved " << result.driveProgress.back() << " m\n";
     if (std::abs(result.driveProgress.back() - 0.10) > 1e-9) return 1;
   }
   return 0;

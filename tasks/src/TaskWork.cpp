@@ -1,0 +1,31 @@
+#include "emusim/tasks/TaskWork.h"
+
+#include "emusim/foundation/Error.h"
+
+#include <algorithm>
+
+namespace emusim {
+
+JointWork coordinateWork(const TaskResult& r, std::size_t index) {
+  if (index >= r.coordinates.size()) throw Error("task work: coordinate index " + std::to_string(index) + " out of range");
+  std::vector<double> tau, speed;
+  for (std::size_t f = 0; f < r.time_s.size(); ++f) {
+    tau.push_back(r.jointTorque_Nm[f][index]);
+    speed.push_back(r.u_radPerS[f][index]);
+  }
+  return calcJointWork(r.time_s, tau, speed);
+}
+
+JointWork coordinateWork(const TaskResult& r, const std::string& coordinate) {
+  const auto it = std::find(r.coordinates.begin(), r.coordinates.end(), coordinate);
+  if (it == r.coordinates.end()) throw Error("task work: the result has no coordinate '" + printable(coordinate) + "'");
+  return coordinateWork(r, static_cast<std::size_t>(it - r.coordinates.begin()));
+}
+
+double totalJointWork_J(const TaskResult& r) {
+  double w = 0;
+  for (std::size_t i = 0; i < r.coordinates.size(); ++i) w += coordinateWork(r, i).work_J;
+  return w;
+}
+
+}  // namespace emusim
