@@ -26,7 +26,7 @@ TaskFile TaskFile::read(const std::string& path) {
   t.columnIndex("source");  // every value carries its source
   TaskFile f;
   f.path_ = path;
-  for (std::size_t r = 0; r < t.rowCount(); ++r) f.rows_.push_back({names[r], values[r], units[r], t.lineOfRow(r)});
+  for (std::size_t r = 0; r < t.rowCount(); ++r) f.rows_.push_back({names[r], values[r], units[r], static_cast<int>(t.lineOfRow(r))});
   return f;
 }
 

@@ -9,7 +9,14 @@
 //    environment forces are loads, the passive impedance belongs to the astronaut;
 // 3. on request, the ID -> FD replay: forward dynamics driven by those torques, drive, locks and
 //    holds removed, which must reproduce the recorded motion (the round-trip check).
-// run() and replay() are const and reentrant: every run works on its own State copies.
+// run() and replay() are const and keep every per-run datum in the run's own State copies (the
+// replay's torque table is a discrete State variable): no member changes, a scene can be run
+// again and again with the same result. Threads: give each its own TaskRunner (runTasks does).
+// Two threads running ONE scene at once do not reproduce the sequential numbers with Simbody
+// 3.7 (measured 2026-12-15 on the handwheel: 1e-7 to 1e-6 rad after 1 s of concurrent
+// integration; concurrent prescribe + realize-to-Acceleration calls on State copies differ
+// far more), although concurrent realize, project and LAPACK factorizations alone agree bit
+// for bit: some state shared inside the System, not in emusim's code, which has none.
 #include "emusim/tasks/Scene.h"
 #include "emusim/tasks/Task.h"
 #include "emusim/tasks/TaskOptions.h"

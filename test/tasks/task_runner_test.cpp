@@ -1,0 +1,97 @@
+// The generic runner and scene builder: runs are deterministic, repeatable on one scene and
+// independent of the thread they run on; misuse of the builder is an error naming the task.
+#include "emusim/foundation/Error.h"
+#include "emusim/tasks/HandwheelTask.h"
+#include "emusim/tasks/PathMotion.h"
+#include "emusim/tasks/TaskRunner.h"
+
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+using namespace emusim;
+using Catch::Matchers::Contains;
+
+namespace {
+
+HandwheelParameters wheel() {
+  HandwheelParameters p;  // models/tasks/handwheel.csv, shortened to 1 s
+  p.radius_m = 0.12;
+  p.mass_kg = 2.0;
+  p.axis_G = SimTK::Vec3(0, 0, 1);
+  p.knobDirection_G = SimTK::Vec3(1, 0, 0);
+  p.angle_rad = M_PI / 8;
+  p.duration_s = 1.0;
+  p.bearingDamping_NmsPerRad = 0.5;
+  return p;
+}
+
+// A task that breaks one rule of the builder.
+class Misuse : public Task {
+public:
+  enum Kind { NoDrive, TwoDrives, UnknownHand, UnknownCoordinate };
+  explicit Misuse(Kind k) : kind_(k) {}
+  std::string name() const override { return "misuse"; }
+  double duration_s() const override { return 1.0; }
+  void addToScene(SceneBuilder& scene) const override {
+    if (kind_ == UnknownCoordinate) scene.lockCoordinate("r_tail_flexion");
+    if (kind_ == UnknownHand) scene.requireReach("r_foot", SimTK::Vec3(0), "x");
+    if (kind_ == NoDrive) return;
+    const SimTK::Transform X_GB(scene.massCenter_G("r_hand"));
+    SimTK::MobilizedBody::Free box(scene.updMatter().updGround(), X_GB,
+                                   SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(0.01))),
+                                   SimTK::Transform());
+    SimTK::Motion::Custom(box, new PathMotion(PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.01, 1.0)));
+    scene.grasp("r_hand", box, X_GB, SceneBuilder::GraspKind::Weld);
+    Drive d;
+    d.body = box.getMobilizedBodyIndex();
+    scene.setDrive(d);
+    if (kind_ == TwoDrives) scene.setDrive(d);
+  }
+
+private:
+  Kind kind_;
+};
+
+}  // namespace
+
+TEST_CASE("Runs are deterministic and do not depend on the thread: one scene per thread, as runTasks does") {
+  const HandwheelTask task(wheel(), "wheel");
+  TaskOptions o;
+  o.condition = TaskCondition::fromName("compliant_suited");  // suit histories and events in the State
+  const TaskRunner runner(task, o);
+  const TaskResult sequential = runner.run();
+  const auto replayed = runner.replay(sequential);
+  const TaskResult again = runner.run();  // the same scene, again: per-run data lives in the run's States
+  CHECK(again.q_rad == sequential.q_rad);
+  CHECK(again.jointTorque_Nm == sequential.jointTorque_Nm);
+  CHECK(again.suitJointWork_J == sequential.suitJointWork_J);
+  // Two more scenes, run at the same time on two threads, give the same numbers bit for bit.
+  // (Two threads on ONE scene do not, with Simbody 3.7: see TaskRunner.h.)
+  TaskResult a, b;
+  std::vector<std::vector<double>> ra, rb;
+  const TaskRunner runnerA(task, o), runnerB(task, o);
+  std::thread ta([&] { a = runnerA.run(); ra = runnerA.replay(sequential); });
+  std::thread tb([&] { b = runnerB.run(); rb = runnerB.replay(sequential); });
+  ta.join();
+  tb.join();
+  for (const TaskResult* r : {&a, &b}) {
+    REQUIRE(r->time_s.size() == sequential.time_s.size());
+    CHECK(r->q_rad == sequential.q_rad);
+    CHECK(r->jointTorque_Nm == sequential.jointTorque_Nm);
+    CHECK(r->suitJointWork_J == sequential.suitJointWork_J);
+  }
+  CHECK(ra == replayed);
+  CHECK(rb == replayed);
+  CHECK(std::abs(sequential.driveProgress.back() - M_PI / 8) < 1e-12);
+}
+
+TEST_CASE("The scene builder rejects a task that breaks its rules, naming the task") {
+  TaskOptions o;
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::NoDrive), o), Contains("task misuse rigid_unsuited: the task set no drive"));
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::TwoDrives), o), Contains("exactly one drive"));
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::UnknownHand), o), Contains("unknown hand 'r_foot'"));
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::UnknownCoordinate), o), Contains("r_tail_flexion"));
+  o.recordInterval_s = 0.03;
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::NoDrive), o), Contains("task misuse: the recording interval"));
+}
