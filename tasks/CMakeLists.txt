@@ -20,6 +20,7 @@ emusim_add_library(tasks
     src/StaticEquilibrium.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp
+    src/StudyReportMarkdown.cpp
     src/TabulatedJointTorques.cpp
     src/TaskBatch.cpp
     src/TaskCondition.cpp

@@ -1,0 +1,26 @@
+#pragma once
+// Internal to the payload study's report: the number formats and the look-ups shared by the
+// findings (StudyReport.cpp) and the markdown writer (StudyReportMarkdown.cpp). Defined in
+// StudyReport.cpp.
+#include "emusim/tasks/StudyReport.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace emusim {
+namespace detail {
+
+std::string fmt(double v, int digits = 2);  // fixed, `digits` decimals
+std::string sci(double v);                  // %.2e: self-checks, small numbers stay visible
+
+// The outcome of one condition, or null if it did not run.
+const ConditionOutcome* find(const std::vector<ConditionOutcome>& o, const std::string& lower, const std::string& suit);
+// The summary of a reported joint; throws if there is none.
+const JointSummary& joint(const ConditionOutcome& c, const std::string& name);
+double work(const ConditionOutcome& c, const std::string& name);  // that joint's work, J
+// The frame whose time is nearest t (the first of equally near ones).
+std::size_t frameNear(const std::vector<double>& times, double t);
+
+}  // namespace detail
+}  // namespace emusim
