@@ -1,10 +1,10 @@
 #include "emusim/humanmodel/UrdfDescription.h"
 
 #include "emusim/foundation/Error.h"
+#include "UrdfJointTree.h"
 #include "XmlBounds.h"
 
 #include <console_bridge/console.h>
-#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -19,6 +19,7 @@
 namespace emusim {
 
 using detail::checkXmlBounds;
+using detail::jointFileOrder;
 
 namespace {
 
@@ -125,88 +126,17 @@ std::string readWholeFile(const std::string& path) {
   return text.str();
 }
 
-// Rejects a link with two parent joints and a joint cycle from the XML, before urdfdom builds
-// its tree: urdfdom links parents to children by shared_ptr as it goes, so a cycle followed by
-// any later error leaks a ring that the caller never sees (urdfdom returns no model). Names
-// the cycle, parent to child.
-void rejectJointCycles(const TiXmlElement* robot, const std::string& source) {
-  if (!robot) return;
-  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child -> (parent, joint)
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-    const TiXmlElement* p = e->FirstChildElement("parent");
-    const TiXmlElement* c = e->FirstChildElement("child");
-    const char* name = e->Attribute("name");
-    const char* parent = p ? p->Attribute("link") : nullptr;
-    const char* child = c ? c->Attribute("link") : nullptr;
-    if (!name || !parent || !child) continue;  // urdfdom names what is missing
-    const auto [it, isNew] = parentOf.emplace(child, std::make_pair(parent, name));
-    if (!isNew)  // a tree link has one parent joint; urdfdom would take the last one silently
-      throw Error(source + ": link '" + printable(child) + "' is the child of two joints, '" +
-                  printable(it->second.second) + "' and '" + printable(name) + "'; URDF must be a tree");
-  }
-  std::map<std::string, int> state;  // 1: on the path being followed, 2: leads to no cycle
-  for (const auto& start : parentOf) {
-    std::vector<std::string> path;
-    std::string cur = start.first;
-    while (true) {
-      int& st = state[cur];
-      if (st == 2) break;
-      if (st == 1) {
-        std::vector<std::string> loop(std::find(path.begin(), path.end(), cur), path.end());
-        std::reverse(loop.begin(), loop.end());  // parent -> child order
-        std::string cycle;
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-          const std::string& next = loop[(i + 1) % loop.size()];
-          cycle += printable(loop[i]) + " -(" + printable(parentOf.at(next).second) + ")-> ";
-        }
-        cycle += printable(loop.front());
-        throw Error(source + ": the joints form a cycle through " + cycle +
-                    "; URDF must be a tree (declare loop closures in a separate file)");
-      }
-      st = 1;
-      path.push_back(cur);
-      const auto it = parentOf.find(cur);
-      if (it == parentOf.end()) break;
-      cur = it->second.first;
-    }
-    for (const std::string& l : path) state[l] = 2;
-  }
+
+// A joint's rank in the file order; joints not found there come last.
+std::size_t fileRank(const std::map<std::string, std::size_t>& fileOrder, const std::string& joint) {
+  auto it = fileOrder.find(joint);
+  return it == fileOrder.end() ? fileOrder.size() : it->second;
 }
 
-}  // namespace
-
-const char* toString(UrdfJointType type) {
-  switch (type) {
-    case UrdfJointType::Revolute: return "revolute";
-    case UrdfJointType::Continuous: return "continuous";
-    case UrdfJointType::Prismatic: return "prismatic";
-    case UrdfJointType::Fixed: return "fixed";
-    case UrdfJointType::Floating: return "floating";
-    case UrdfJointType::Planar: return "planar";
-  }
-  return "unknown";
-}
-
-UrdfDescription UrdfDescription::readFile(const std::string& path) {
-  return parse(readWholeFile(path), path);
-}
-
-UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {
-  checkXmlBounds(xml, sourceName);  // before TinyXML's recursive parser (in urdfdom) sees it
-  // urdfdom keeps joints in a std::map (alphabetical); order children by their joint's
-  // position in the file instead, so coordinates come out in the order the author wrote them.
-  std::map<std::string, std::size_t> fileOrder;
-  {
-    TiXmlDocument doc;
-    doc.Parse(xml.c_str());
-    rejectJointCycles(doc.RootElement(), sourceName);
-    if (const TiXmlElement* robot = doc.RootElement())
-      for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
-           e = e->NextSiblingElement("joint"))
-        if (const char* n = e->Attribute("name")) fileOrder.emplace(n, fileOrder.size());
-  }
-  urdf::ModelInterfaceSharedPtr model;
-  const LinkRingBreaker ringBreaker{model};
+// Runs urdfdom on the text with its console messages captured; throws with urdfdom's reasons
+// if it returns no model or reports any error. `model` is set as soon as urdfdom returns one,
+// so that the caller's LinkRingBreaker frees it even when this throws.
+void parseWithUrdfdom(const std::string& xml, const std::string& sourceName, urdf::ModelInterfaceSharedPtr& model) {
   CapturingOutputHandler capture;
   {
     std::lock_guard<std::mutex> lock(parseMutex());
@@ -233,21 +163,14 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     for (const std::string& m : capture.errors) why += (why.empty() ? "" : "; ") + m;
     throw Error(sourceName + ": URDF rejected: urdfdom reports " + printable(why, 400));
   }
+}
 
-  UrdfDescription d;
-  d.sourceName_ = sourceName;
-  d.robotName_ = model->getName();
-  if (!model->getRoot()) throw Error(sourceName + ": URDF has no root link");
-  d.rootLink_ = model->getRoot()->name;
-
-  auto rank = [&](const std::string& joint) {
-    auto it = fileOrder.find(joint);
-    return it == fileOrder.end() ? fileOrder.size() : it->second;
-  };
-
-  // Depth-first from the root, children in file order.
+// The links depth-first from the root, children in file order; a link reached twice is an error.
+std::vector<urdf::LinkConstSharedPtr> linksDepthFirst(const urdf::LinkConstSharedPtr& root,
+                                                      const std::map<std::string, std::size_t>& fileOrder,
+                                                      const std::string& sourceName) {
   std::set<std::string> reached;
-  std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  std::vector<urdf::LinkConstSharedPtr> stack{root};
   std::vector<urdf::LinkConstSharedPtr> order;
   while (!stack.empty()) {
     urdf::LinkConstSharedPtr link = stack.back();
@@ -258,84 +181,130 @@ UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string
     std::vector<urdf::LinkConstSharedPtr> children(link->child_links.begin(),
                                                    link->child_links.end());
     std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
-      return rank(a->parent_joint->name) < rank(b->parent_joint->name);
+      return fileRank(fileOrder, a->parent_joint->name) < fileRank(fileOrder, b->parent_joint->name);
     });
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
+  return order;
+}
 
-  // Every link has at most one parent (urdfdom checks) and rejectJointCycles found no cycle, so
-  // every link is reachable from the root; anything else is a urdfdom tree we do not understand.
-  if (reached.size() != model->links_.size())
-    throw Error(sourceName + ": " + std::to_string(model->links_.size() - reached.size()) +
-                " link(s) are not reachable from the root link '" + d.rootLink_ + "'; URDF must be a tree");
-
-  for (const auto& link : order) {
-    UrdfLink l;
-    l.name = link->name;
-    if (link->inertial) {
-      l.hasInertial = true;
-      l.inertial.mass_kg = link->inertial->mass;
-      l.inertial.X_LC = toPose(link->inertial->origin);
-      l.inertial.ixx = link->inertial->ixx;
-      l.inertial.ixy = link->inertial->ixy;
-      l.inertial.ixz = link->inertial->ixz;
-      l.inertial.iyy = link->inertial->iyy;
-      l.inertial.iyz = link->inertial->iyz;
-      l.inertial.izz = link->inertial->izz;
-      checkInertial(l, sourceName);
-    }
-    if (link->parent_joint) l.parentJoint = link->parent_joint->name;
-    for (const auto& j : link->child_joints) l.childJoints.push_back(j->name);
-    std::stable_sort(l.childJoints.begin(), l.childJoints.end(),
-                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
-    d.links_.push_back(l);
-
-    if (link->parent_joint) {
-      const urdf::Joint& uj = *link->parent_joint;
-      UrdfJoint j;
-      j.name = uj.name;
-      j.type = toType(uj, sourceName);
-      j.parentLink = uj.parent_link_name;
-      j.childLink = uj.child_link_name;
-      j.X_PJ = toPose(uj.parent_to_joint_origin_transform);
-      j.axis = {{uj.axis.x, uj.axis.y, uj.axis.z}};
-      if (j.type == UrdfJointType::Revolute || j.type == UrdfJointType::Continuous ||
-          j.type == UrdfJointType::Prismatic || j.type == UrdfJointType::Planar) {
-        const double n = std::sqrt(j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] +
-                                   j.axis[2] * j.axis[2]);
-        if (!(n > 1e-12) || !std::isfinite(n))
-          throw Error(sourceName + ": joint '" + j.name + "' has a zero or invalid axis");
-        for (double& a : j.axis) a /= n;
-      }
-      if (uj.limits) {
-        j.hasLimits = true;
-        j.lower = uj.limits->lower;
-        j.upper = uj.limits->upper;
-        j.effort = uj.limits->effort;
-        j.velocity = uj.limits->velocity;
-        if (j.type != UrdfJointType::Continuous && j.lower > j.upper)
-          throw Error(sourceName + ": joint '" + j.name + "' has limit lower > upper");
-      }
-      if (uj.dynamics) {
-        j.hasDynamics = true;
-        j.damping = uj.dynamics->damping;
-        j.friction = uj.dynamics->friction;
-      }
-      d.joints_.push_back(j);
-    }
+// One link as described, its inertial checked, its child joints in file order.
+UrdfLink toLink(const urdf::Link& link, const std::map<std::string, std::size_t>& fileOrder,
+                const std::string& sourceName) {
+  UrdfLink l;
+  l.name = link.name;
+  if (link.inertial) {
+    l.hasInertial = true;
+    l.inertial.mass_kg = link.inertial->mass;
+    l.inertial.X_LC = toPose(link.inertial->origin);
+    l.inertial.ixx = link.inertial->ixx;
+    l.inertial.ixy = link.inertial->ixy;
+    l.inertial.ixz = link.inertial->ixz;
+    l.inertial.iyy = link.inertial->iyy;
+    l.inertial.iyz = link.inertial->iyz;
+    l.inertial.izz = link.inertial->izz;
+    checkInertial(l, sourceName);
   }
+  if (link.parent_joint) l.parentJoint = link.parent_joint->name;
+  for (const auto& j : link.child_joints) l.childJoints.push_back(j->name);
+  std::stable_sort(l.childJoints.begin(), l.childJoints.end(), [&](const std::string& a, const std::string& b) {
+    return fileRank(fileOrder, a) < fileRank(fileOrder, b);
+  });
+  return l;
+}
 
-  // A terminal link without mass: Simbody would silently give NaN accelerations on the
-  // mobilizer above it (models/SOURCES.md [B7]). The root is welded to ground and exempt.
-  for (const UrdfLink& l : d.links_) {
-    if (l.name == d.rootLink_ || !l.childJoints.empty()) continue;
+// One joint as described: its axis normalized (where it has one) and its limits checked.
+UrdfJoint toJoint(const urdf::Joint& uj, const std::string& sourceName) {
+  UrdfJoint j;
+  j.name = uj.name;
+  j.type = toType(uj, sourceName);
+  j.parentLink = uj.parent_link_name;
+  j.childLink = uj.child_link_name;
+  j.X_PJ = toPose(uj.parent_to_joint_origin_transform);
+  j.axis = {{uj.axis.x, uj.axis.y, uj.axis.z}};
+  if (j.type == UrdfJointType::Revolute || j.type == UrdfJointType::Continuous ||
+      j.type == UrdfJointType::Prismatic || j.type == UrdfJointType::Planar) {
+    const double n = std::sqrt(j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] +
+                               j.axis[2] * j.axis[2]);
+    if (!(n > 1e-12) || !std::isfinite(n))
+      throw Error(sourceName + ": joint '" + j.name + "' has a zero or invalid axis");
+    for (double& a : j.axis) a /= n;
+  }
+  if (uj.limits) {
+    j.hasLimits = true;
+    j.lower = uj.limits->lower;
+    j.upper = uj.limits->upper;
+    j.effort = uj.limits->effort;
+    j.velocity = uj.limits->velocity;
+    if (j.type != UrdfJointType::Continuous && j.lower > j.upper)
+      throw Error(sourceName + ": joint '" + j.name + "' has limit lower > upper");
+  }
+  if (uj.dynamics) {
+    j.hasDynamics = true;
+    j.damping = uj.dynamics->damping;
+    j.friction = uj.dynamics->friction;
+  }
+  return j;
+}
+
+// A terminal link without mass: Simbody would silently give NaN accelerations on the
+// mobilizer above it (models/SOURCES.md [B7]). The root is welded to ground and exempt.
+// A massless link whose whole subtree is massless is caught here at its terminal links; a
+// massless link with massive descendants is fine (e.g. the intermediate links of a 3-dof joint).
+void rejectMasslessTerminalLinks(const std::vector<UrdfLink>& links, const std::string& rootLink,
+                                 const std::string& sourceName) {
+  for (const UrdfLink& l : links) {
+    if (l.name == rootLink || !l.childJoints.empty()) continue;
     if (!l.hasInertial || l.inertial.mass_kg <= 0)
       throw Error(sourceName + ": link '" + l.name + "' is terminal (no child joints) and " +
                   "massless; Simbody cannot give it an acceleration (joint '" + l.parentJoint +
                   "' would carry no mass). Give it an <inertial> with mass > 0 or remove it");
   }
-  // A massless link whose whole subtree is massless is caught above at its terminal links; a
-  // massless link with massive descendants is fine (e.g. the intermediate links of a 3-dof joint).
+}
+
+}  // namespace
+
+const char* toString(UrdfJointType type) {
+  switch (type) {
+    case UrdfJointType::Revolute: return "revolute";
+    case UrdfJointType::Continuous: return "continuous";
+    case UrdfJointType::Prismatic: return "prismatic";
+    case UrdfJointType::Fixed: return "fixed";
+    case UrdfJointType::Floating: return "floating";
+    case UrdfJointType::Planar: return "planar";
+  }
+  return "unknown";
+}
+
+UrdfDescription UrdfDescription::readFile(const std::string& path) {
+  return parse(readWholeFile(path), path);
+}
+
+UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {
+  checkXmlBounds(xml, sourceName);  // before TinyXML's recursive parser (in urdfdom) sees it
+  const std::map<std::string, std::size_t> fileOrder = jointFileOrder(xml, sourceName);
+  urdf::ModelInterfaceSharedPtr model;
+  const LinkRingBreaker ringBreaker{model};
+  parseWithUrdfdom(xml, sourceName, model);
+
+  UrdfDescription d;
+  d.sourceName_ = sourceName;
+  d.robotName_ = model->getName();
+  if (!model->getRoot()) throw Error(sourceName + ": URDF has no root link");
+  d.rootLink_ = model->getRoot()->name;
+
+  const std::vector<urdf::LinkConstSharedPtr> order = linksDepthFirst(model->getRoot(), fileOrder, sourceName);
+  // Every link has at most one parent (urdfdom checks) and rejectJointCycles found no cycle, so
+  // every link is reachable from the root; anything else is a urdfdom tree we do not understand.
+  if (order.size() != model->links_.size())
+    throw Error(sourceName + ": " + std::to_string(model->links_.size() - order.size()) +
+                " link(s) are not reachable from the root link '" + d.rootLink_ + "'; URDF must be a tree");
+
+  for (const auto& link : order) {
+    d.links_.push_back(toLink(*link, fileOrder, sourceName));
+    if (link->parent_joint) d.joints_.push_back(toJoint(*link->parent_joint, sourceName));
+  }
+  rejectMasslessTerminalLinks(d.links_, d.rootLink_, sourceName);
   return d;
 }
 
