@@ -12,7 +12,6 @@
 namespace emusim {
 namespace {
 
-
 // Torque on a reversal curve at angle b, linear between its samples (keeps the curves'
 // ordering, hence the validity rule, exactly as the data have it).
 double curveTorque_Nm(const ReversalCurve& c, double b) {
@@ -34,6 +33,94 @@ std::array<std::array<double, 4>, 4> hermiteToMonomial(double h) {
            {2 / (h * h * h), -2 / (h * h * h), 1 / (h * h), 1 / (h * h)}}};
 }
 
+// E at the nodes (row = alpha node, column = beta node, antisymmetric): at fixed beta,
+// piecewise linear in the reversal angle through the diagonal (E = 0) and every reversal curve
+// that reaches beta.
+std::vector<double> nodeValues_Nm(const TransitionFamily& family, const std::vector<double>& node_rad) {
+  const std::size_t n = node_rad.size();
+  std::vector<double> value(n * n, 0.0);
+  double shortestCell = family.maxAngle_rad() - family.minAngle_rad();
+  for (std::size_t i = 0; i + 1 < n; ++i) shortestCell = std::min(shortestCell, node_rad[i + 1] - node_rad[i]);
+  const double reachTolerance = std::min(1e-12, 1e-9 * shortestCell);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double beta = node_rad[j];
+    std::vector<double> anchorAlpha{beta}, anchorE{0.0};
+    for (const ReversalCurve& c : family.curves()) {
+      // A curve reversing at (or within round-off above) beta does not reach it. The tolerance
+      // is far below the shortest cell, so the curve reversing at the maximum angle always
+      // anchors every beta below it.
+      if (c.reversal_rad <= beta + reachTolerance) continue;
+      anchorAlpha.push_back(c.reversal_rad);
+      anchorE.push_back(0.5 * (c.torque_Nm.back() - curveTorque_Nm(c, beta)));
+    }
+    if (j + 1 < n && anchorAlpha.size() < 2)
+      throw Error(family.name() + ": no reversal curve reaches " + detail::degreesText(beta) +
+                  " deg, below the maximum angle " + detail::degreesText(family.maxAngle_rad()) + " deg");
+    for (std::size_t i = j + 1; i < n; ++i) {
+      const double alpha = node_rad[i];
+      std::size_t k = 1;
+      while (k + 1 < anchorAlpha.size() && anchorAlpha[k] < alpha) ++k;
+      const double t = (alpha - anchorAlpha[k - 1]) / (anchorAlpha[k] - anchorAlpha[k - 1]);
+      const double e = anchorE[k - 1] + std::min(t, 1.0) * (anchorE[k] - anchorE[k - 1]);
+      value[i * n + j] = e;
+      value[j * n + i] = -e;
+    }
+  }
+  return value;
+}
+
+// Round-off allowance of the validity checks: 1e-12 of the largest node value (at least 1 N m).
+double roundOffTolerance_Nm(const std::vector<double>& value_Nm) {
+  double scale = 1.0;
+  for (double v : value_Nm) scale = std::max(scale, std::abs(v));
+  return 1e-12 * scale;
+}
+
+// Validity rule (see header): E >= 0 below the diagonal and no negative mixed difference in any
+// cell. Returns the smallest mixed difference (at most 0).
+double checkValidityRule(const EverettSurface& s, double tol) {
+  const std::size_t n = s.nodeCount();
+  const std::vector<double>& node_rad = s.nodes_rad();
+  double minMixedDifference = 0.0;
+  for (std::size_t i = 1; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const double e = s.nodeValue_Nm(i, j);
+      if (e < -tol)
+        throw Error(s.name() + ": invalid reversal-curve family: the curve from " + detail::degreesText(node_rad[i]) +
+                    " deg rises above the increasing branch at " + detail::degreesText(node_rad[j]) +
+                    " deg (E = " + std::to_string(e) + " N m < 0)");
+      if (i + 1 < n) {  // square cell alpha i..i+1, beta j..j+1 (j + 1 <= i: inside the triangle)
+        const double mixed = s.nodeValue_Nm(i + 1, j + 1) - s.nodeValue_Nm(i + 1, j) -
+                             s.nodeValue_Nm(i, j + 1) + s.nodeValue_Nm(i, j);
+        minMixedDifference = std::min(minMixedDifference, mixed);
+        if (mixed < -tol)
+          throw Error(s.name() + ": invalid reversal-curve family: negative Preisach density "
+                      "(validity rule of thesis eq. 3.11) in the cell alpha " +
+                      detail::degreesText(node_rad[i]) + ".." + detail::degreesText(node_rad[i + 1]) + " deg, beta " +
+                      detail::degreesText(node_rad[j]) + ".." + detail::degreesText(node_rad[j + 1]) +
+                      " deg: mixed difference " + std::to_string(mixed) + " N m; curves reversing "
+                      "at higher angles must be flatter there");
+      }
+    }
+  }
+  return minMixedDifference;
+}
+
+// Monotone major branches: with the mixed differences >= 0 they make every leg monotone
+// (rising legs never lose torque, falling legs never gain it).
+void checkMonotoneBranches(const EverettSurface& s, double tol) {
+  const std::size_t n = s.nodeCount();
+  const std::vector<double>& node_rad = s.nodes_rad();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (s.nodeValue_Nm(i + 1, 0) < s.nodeValue_Nm(i, 0) - tol)
+      throw Error(s.name() + ": the increasing branch falls between " + detail::degreesText(node_rad[i]) + " and " +
+                  detail::degreesText(node_rad[i + 1]) + " deg: rising legs would lose torque");
+    if (s.nodeValue_Nm(n - 1, i) < s.nodeValue_Nm(n - 1, i + 1) - tol)
+      throw Error(s.name() + ": the decreasing branch falls between " + detail::degreesText(node_rad[i]) + " and " +
+                  detail::degreesText(node_rad[i + 1]) + " deg: falling legs would gain torque");
+  }
+}
+
 }  // namespace
 
 EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const SurfaceOptions& options) {
@@ -49,75 +136,10 @@ EverettSurface EverettSurface::fromFamily(const TransitionFamily& family, const 
   s.node_rad_ = detail::uniformGridNodes(s.minAngle_rad_, s.maxAngle_rad_, spacing, "surface options: nodeSpacing_deg");
   s.inverseSpacing_ = 1.0 / spacing;
   s.cellsPerSide_ = s.node_rad_.size() - 1;
-  const std::size_t n = s.node_rad_.size();
-  s.value_Nm_.assign(n * n, 0.0);
-  double shortestCell = s.maxAngle_rad_ - s.minAngle_rad_;
-  for (std::size_t i = 0; i + 1 < n; ++i) shortestCell = std::min(shortestCell, s.node_rad_[i + 1] - s.node_rad_[i]);
-  const double reachTolerance = std::min(1e-12, 1e-9 * shortestCell);
-
-  // E at the nodes: at fixed beta, piecewise linear in the reversal angle through the
-  // diagonal (E = 0) and every reversal curve that reaches beta.
-  for (std::size_t j = 0; j < n; ++j) {
-    const double beta = s.node_rad_[j];
-    std::vector<double> anchorAlpha{beta}, anchorE{0.0};
-    for (const ReversalCurve& c : family.curves()) {
-      // A curve reversing at (or within round-off above) beta does not reach it. The tolerance
-      // is far below the shortest cell, so the curve reversing at the maximum angle always
-      // anchors every beta below it.
-      if (c.reversal_rad <= beta + reachTolerance) continue;
-      anchorAlpha.push_back(c.reversal_rad);
-      anchorE.push_back(0.5 * (c.torque_Nm.back() - curveTorque_Nm(c, beta)));
-    }
-    if (j + 1 < n && anchorAlpha.size() < 2)
-      throw Error(s.name_ + ": no reversal curve reaches " + detail::degreesText(beta) +
-                  " deg, below the maximum angle " + detail::degreesText(s.maxAngle_rad_) + " deg");
-    for (std::size_t i = j + 1; i < n; ++i) {
-      const double alpha = s.node_rad_[i];
-      std::size_t k = 1;
-      while (k + 1 < anchorAlpha.size() && anchorAlpha[k] < alpha) ++k;
-      const double t = (alpha - anchorAlpha[k - 1]) / (anchorAlpha[k] - anchorAlpha[k - 1]);
-      const double e = anchorE[k - 1] + std::min(t, 1.0) * (anchorE[k] - anchorE[k - 1]);
-      s.value_Nm_[i * n + j] = e;
-      s.value_Nm_[j * n + i] = -e;
-    }
-  }
-
-  // Validity rule (see header). Round-off allowance: 1e-12 of the largest node value.
-  double scale = 1.0;
-  for (double v : s.value_Nm_) scale = std::max(scale, std::abs(v));
-  const double tol = 1e-12 * scale;
-  s.minMixedDifference_Nm_ = 0.0;
-  for (std::size_t i = 1; i < n; ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      const double e = s.nodeValue_Nm(i, j);
-      if (e < -tol)
-        throw Error(s.name_ + ": invalid reversal-curve family: the curve from " + detail::degreesText(s.node_rad_[i]) +
-                    " deg rises above the increasing branch at " + detail::degreesText(s.node_rad_[j]) +
-                    " deg (E = " + std::to_string(e) + " N m < 0)");
-      if (i + 1 < n) {  // square cell alpha i..i+1, beta j..j+1 (j + 1 <= i: inside the triangle)
-        const double mixed = s.nodeValue_Nm(i + 1, j + 1) - s.nodeValue_Nm(i + 1, j) -
-                             s.nodeValue_Nm(i, j + 1) + s.nodeValue_Nm(i, j);
-        s.minMixedDifference_Nm_ = std::min(s.minMixedDifference_Nm_, mixed);
-        if (mixed < -tol)
-          throw Error(s.name_ + ": invalid reversal-curve family: negative Preisach density "
-                      "(validity rule of thesis eq. 3.11) in the cell alpha " +
-                      detail::degreesText(s.node_rad_[i]) + ".." + detail::degreesText(s.node_rad_[i + 1]) + " deg, beta " +
-                      detail::degreesText(s.node_rad_[j]) + ".." + detail::degreesText(s.node_rad_[j + 1]) +
-                      " deg: mixed difference " + std::to_string(mixed) + " N m; curves reversing "
-                      "at higher angles must be flatter there");
-      }
-    }
-  }
-  // Monotone major branches: with the mixed differences >= 0 they make every leg monotone
-  // (rising legs never lose torque, falling legs never gain it).
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (s.nodeValue_Nm(i + 1, 0) < s.nodeValue_Nm(i, 0) - tol)
-      throw Error(s.name_ + ": the increasing branch falls between " + detail::degreesText(s.node_rad_[i]) + " and " +
-                  detail::degreesText(s.node_rad_[i + 1]) + " deg: rising legs would lose torque");
-    if (s.nodeValue_Nm(n - 1, i) < s.nodeValue_Nm(n - 1, i + 1) - tol)
-      throw Error(s.name_ + ": the decreasing branch falls between " + detail::degreesText(s.node_rad_[i]) + " and " +
-                  detail::degreesText(s.node_rad_[i + 1]) + " deg: falling legs would gain torque");
-  }
+  s.value_Nm_ = nodeValues_Nm(family, s.node_rad_);
+  const double tol = roundOffTolerance_Nm(s.value_Nm_);
+  s.minMixedDifference_Nm_ = checkValidityRule(s, tol);
+  checkMonotoneBranches(s, tol);
   if (s.smooth_) s.buildSmoothCells();
   else s.buildBilinearCells();
   return s;
