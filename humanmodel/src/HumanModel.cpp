@@ -90,6 +90,172 @@ bool fileExists(const std::string& path) {
   return static_cast<bool>(f);
 }
 
+using Mobilities = std::vector<std::pair<std::string, bool>>;  // (name, rotational) of each mobility
+
+// The mobilizer of joint j (or of the revolute triple starting at j, as one Gimbal) between
+// parent and body; appends its mobilities and, for a triple, the joint of each.
+SimTK::MobilizedBodyIndex addMobilizer(SimTK::MobilizedBody& parent, const SimTK::Body::Rigid& body,
+                                       const SimTK::Transform& X_PJ, const UrdfJoint& j,
+                                       const std::vector<const UrdfJoint*>& triple, Mobilities& mobilities,
+                                       std::vector<const UrdfJoint*>& sources) {
+  using namespace SimTK;
+  MobilizedBodyIndex index;
+  if (!triple.empty()) {
+    // Gimbal: body-fixed x, y, z rotations of F; map them onto the three URDF axes.
+    Mat33 columns;
+    columns.col(0) = Vec3(axisOf(*triple[0]));
+    columns.col(1) = Vec3(axisOf(*triple[1]));
+    columns.col(2) = Vec3(axisOf(*triple[2]));
+    const Rotation R_JF(columns);  // closest rotation; exact for orthonormal axes
+    MobilizedBody::Gimbal gimbal(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+    index = gimbal.getMobilizedBodyIndex();
+    for (const UrdfJoint* t : triple) {
+      mobilities.emplace_back(t->name, true);
+      sources.push_back(t);
+    }
+  } else switch (j.type) {
+    case UrdfJointType::Revolute:
+    case UrdfJointType::Continuous: {
+      const Rotation R_JF(axisOf(j), ZAxis);  // pin axis z of F and M = URDF axis
+      MobilizedBody::Pin pin(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+      index = pin.getMobilizedBodyIndex();
+      mobilities.emplace_back(j.name, true);
+      break;
+    }
+    case UrdfJointType::Prismatic: {
+      const Rotation R_JF(axisOf(j), XAxis);  // slider translates along x of F
+      MobilizedBody::Slider slider(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+      index = slider.getMobilizedBodyIndex();
+      mobilities.emplace_back(j.name, false);
+      break;
+    }
+    case UrdfJointType::Planar: {
+      const Rotation R_JF(axisOf(j), ZAxis);  // plane normal = z of F
+      MobilizedBody::Planar planar(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+      index = planar.getMobilizedBodyIndex();
+      mobilities = {{j.name + "_rz", true}, {j.name + "_x", false}, {j.name + "_y", false}};
+      break;
+    }
+    case UrdfJointType::Floating: {
+      MobilizedBody::Free free(parent, X_PJ, body, Transform());
+      index = free.getMobilizedBodyIndex();
+      mobilities = {{j.name + "_wx", true}, {j.name + "_wy", true}, {j.name + "_wz", true},
+                    {j.name + "_x", false},  {j.name + "_y", false},  {j.name + "_z", false}};
+      break;
+    }
+    case UrdfJointType::Fixed: {
+      MobilizedBody::Weld weld(parent, X_PJ, body, Transform());
+      index = weld.getMobilizedBodyIndex();
+      break;
+    }
+  }
+  return index;
+}
+
+// The coordinates of one mobilizer (joint j, or the triple in `sources`), with their limits;
+// a name used twice is an error.
+void addCoordinates(const UrdfJoint& j, SimTK::MobilizedBodyIndex index, const Mobilities& mobilities,
+                    const std::vector<const UrdfJoint*>& sources, const std::string& src,
+                    std::vector<HumanModel::Coordinate>& coordinates, std::map<std::string, int>& coordinateIndex) {
+  using Coordinate = HumanModel::Coordinate;
+  for (std::size_t i = 0; i < mobilities.size(); ++i) {
+    Coordinate c;
+    c.name = mobilities[i].first;
+    const UrdfJoint& srcJoint = sources.empty() ? j : *sources[i];
+    c.joint = srcJoint.name;
+    c.mobod = index;
+    c.indexInMobilizer = static_cast<int>(i);
+    c.rotational = mobilities[i].second;
+    c.hasScalarQ = !(j.type == UrdfJointType::Floating);
+    if ((mobilities.size() == 1 || !sources.empty()) && srcJoint.hasLimits &&
+        srcJoint.type != UrdfJointType::Continuous) {
+      c.hasLimits = true;
+      c.lower = srcJoint.lower;
+      c.upper = srcJoint.upper;
+    }
+    if (coordinateIndex.count(c.name))
+      throw Error(src + ": coordinate name '" + c.name + "' is used twice");
+    coordinateIndex[c.name] = static_cast<int>(coordinates.size());
+    coordinates.push_back(c);
+  }
+}
+
+// The EMU components combined per link (parallel-axis theorem): mass, (sum of m * com, sum of the
+// inertias about the link origin); `order` gets the links in the order of their first component.
+using PerLinkMass = std::map<std::string, std::pair<double, std::pair<SimTK::Vec3, SimTK::Inertia>>>;
+PerLinkMass combineSuitComponents(const EmuMassProperties& suit, const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies,
+                                  const std::string& src, std::vector<std::string>& order) {
+  using namespace SimTK;
+  PerLinkMass perLink;
+  for (const EmuComponent& c : suit.components()) {
+    if (!bodies.count(c.link))
+      throw Error(suit.sourceName() + ": component '" + c.name + "' rides on link '" +
+                  c.link + "', which " + src + " does not have");
+    const auto& I = c.inertia_kgm2;
+    const Vec3 com_L(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2]);
+    Inertia I_Lo;
+    try {
+      const Inertia I_C(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
+      I_Lo = I_C.shiftFromMassCenter(-com_L, c.mass_kg);
+    } catch (const std::exception& e) {
+      throw Error(suit.sourceName() + ": component '" + c.name + "' on link '" + c.link +
+                  "': Simbody rejects its mass properties: " + simbodyReason(e));
+    }
+    auto it = perLink.find(c.link);
+    if (it == perLink.end()) {
+      order.push_back(c.link);
+      perLink[c.link] = {c.mass_kg, {c.mass_kg * com_L, I_Lo}};
+    } else {
+      it->second.first += c.mass_kg;
+      it->second.second.first += c.mass_kg * com_L;
+      it->second.second.second += I_Lo;
+    }
+  }
+  return perLink;
+}
+
+// EMU components: the components riding on one link are combined (parallel-axis theorem)
+// into one rigid body welded to that link, frame = link frame. Dynamically identical to one
+// welded body per component, with fewer bodies to realize.
+void addSuitBodies(SimTK::SimbodyMatterSubsystem& matter, const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies,
+                   const EmuMassProperties& suit, const std::string& src,
+                   std::vector<SimTK::MobilizedBodyIndex>& suitBodies, std::vector<std::string>& suitBodyLinks) {
+  using namespace SimTK;
+  std::vector<std::string> order;
+  const PerLinkMass perLink = combineSuitComponents(suit, bodies, src, order);
+  for (const std::string& link : order) {
+    const auto& acc = perLink.at(link);
+    const double m = acc.first;
+    MassProperties mp;
+    try {
+      mp = MassProperties(m, acc.second.first / m, acc.second.second);
+    } catch (const std::exception& e) {
+      throw Error(suit.sourceName() + ": the EMU components on link '" + link +
+                  "' together: Simbody rejects their mass properties: " + simbodyReason(e));
+    }
+    MobilizedBody::Weld weld(matter.updMobilizedBody(bodies.at(link)), Transform(),
+                             Body::Rigid(mp), Transform());
+    suitBodies.push_back(weld.getMobilizedBodyIndex());
+    suitBodyLinks.push_back(link);
+  }
+}
+
+// One weld constraint per loop closure, between two links of the model.
+void addLoopClosures(SimTK::SimbodyMatterSubsystem& matter, const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies,
+                     const std::vector<LoopClosure>& loopClosures, const std::string& src,
+                     std::vector<SimTK::ConstraintIndex>& loopConstraints) {
+  using namespace SimTK;
+  for (const LoopClosure& lc : loopClosures) {
+    for (const std::string* l : {&lc.link1, &lc.link2})
+      if (!bodies.count(*l))
+        throw Error("loop closure '" + lc.name + "' names link '" + *l + "', which " + src +
+                    " does not have");
+    Constraint::Weld weld(matter.updMobilizedBody(bodies.at(lc.link1)), toTransform(lc.X_L1F),
+                          matter.updMobilizedBody(bodies.at(lc.link2)), toTransform(lc.X_L2M));
+    loopConstraints.push_back(weld.getConstraintIndex());
+  }
+}
+
 }  // namespace
 
 HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptions& options)
@@ -114,138 +280,16 @@ HumanModel::HumanModel(const UrdfDescription& description, const HumanModelOptio
     MobilizedBody& parent = matter_.updMobilizedBody(bodies_.at(j.parentLink));
     const Body::Rigid body(toMassProperties(child, src));
     const Transform X_PJ = toTransform(j.X_PJ);
-    MobilizedBodyIndex index;
-    std::vector<std::pair<std::string, bool>> mobilities;  // (name, rotational)
-    std::vector<const UrdfJoint*> sources;                  // joint of each mobility
-    if (!triple.empty()) {
-      // Gimbal: body-fixed x, y, z rotations of F; map them onto the three URDF axes.
-      Mat33 columns;
-      columns.col(0) = Vec3(axisOf(*triple[0]));
-      columns.col(1) = Vec3(axisOf(*triple[1]));
-      columns.col(2) = Vec3(axisOf(*triple[2]));
-      const Rotation R_JF(columns);  // closest rotation; exact for orthonormal axes
-      MobilizedBody::Gimbal gimbal(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
-      index = gimbal.getMobilizedBodyIndex();
-      for (const UrdfJoint* t : triple) {
-        mobilities.emplace_back(t->name, true);
-        sources.push_back(t);
-        consumed.insert(t->name);
-      }
-    } else switch (j.type) {
-      case UrdfJointType::Revolute:
-      case UrdfJointType::Continuous: {
-        const Rotation R_JF(axisOf(j), ZAxis);  // pin axis z of F and M = URDF axis
-        MobilizedBody::Pin pin(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
-        index = pin.getMobilizedBodyIndex();
-        mobilities.emplace_back(j.name, true);
-        break;
-      }
-      case UrdfJointType::Prismatic: {
-        const Rotation R_JF(axisOf(j), XAxis);  // slider translates along x of F
-        MobilizedBody::Slider slider(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
-        index = slider.getMobilizedBodyIndex();
-        mobilities.emplace_back(j.name, false);
-        break;
-      }
-      case UrdfJointType::Planar: {
-        const Rotation R_JF(axisOf(j), ZAxis);  // plane normal = z of F
-        MobilizedBody::Planar planar(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
-        index = planar.getMobilizedBodyIndex();
-        mobilities = {{j.name + "_rz", true}, {j.name + "_x", false}, {j.name + "_y", false}};
-        break;
-      }
-      case UrdfJointType::Floating: {
-        MobilizedBody::Free free(parent, X_PJ, body, Transform());
-        index = free.getMobilizedBodyIndex();
-        mobilities = {{j.name + "_wx", true}, {j.name + "_wy", true}, {j.name + "_wz", true},
-                      {j.name + "_x", false},  {j.name + "_y", false},  {j.name + "_z", false}};
-        break;
-      }
-      case UrdfJointType::Fixed: {
-        MobilizedBody::Weld weld(parent, X_PJ, body, Transform());
-        index = weld.getMobilizedBodyIndex();
-        break;
-      }
-    }
+    Mobilities mobilities;
+    std::vector<const UrdfJoint*> sources;  // joint of each mobility
+    const MobilizedBodyIndex index = addMobilizer(parent, body, X_PJ, j, triple, mobilities, sources);
+    for (const UrdfJoint* t : triple) consumed.insert(t->name);
     bodies_[child.name] = index;
-    for (std::size_t i = 0; i < mobilities.size(); ++i) {
-      Coordinate c;
-      c.name = mobilities[i].first;
-      const UrdfJoint& srcJoint = sources.empty() ? j : *sources[i];
-      c.joint = srcJoint.name;
-      c.mobod = index;
-      c.indexInMobilizer = static_cast<int>(i);
-      c.rotational = mobilities[i].second;
-      c.hasScalarQ = !(j.type == UrdfJointType::Floating);
-      if ((mobilities.size() == 1 || !sources.empty()) && srcJoint.hasLimits &&
-          srcJoint.type != UrdfJointType::Continuous) {
-        c.hasLimits = true;
-        c.lower = srcJoint.lower;
-        c.upper = srcJoint.upper;
-      }
-      if (coordinateIndex_.count(c.name))
-        throw Error(src + ": coordinate name '" + c.name + "' is used twice");
-      coordinateIndex_[c.name] = static_cast<int>(coordinates_.size());
-      coordinates_.push_back(c);
-    }
+    addCoordinates(j, index, mobilities, sources, src, coordinates_, coordinateIndex_);
   }
 
-  // EMU components: the components riding on one link are combined (parallel-axis theorem)
-  // into one rigid body welded to that link, frame = link frame. Dynamically identical to one
-  // welded body per component, with fewer bodies to realize.
-  if (options.suit) {
-    std::vector<std::string> order;
-    std::map<std::string, std::pair<double, std::pair<Vec3, Inertia>>> perLink;  // m, (m*com, I_Lo)
-    for (const EmuComponent& c : options.suit->components()) {
-      if (!bodies_.count(c.link))
-        throw Error(options.suit->sourceName() + ": component '" + c.name + "' rides on link '" +
-                    c.link + "', which " + src + " does not have");
-      const auto& I = c.inertia_kgm2;
-      const Vec3 com_L(c.com_L_m[0], c.com_L_m[1], c.com_L_m[2]);
-      Inertia I_Lo;
-      try {
-        const Inertia I_C(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
-        I_Lo = I_C.shiftFromMassCenter(-com_L, c.mass_kg);
-      } catch (const std::exception& e) {
-        throw Error(options.suit->sourceName() + ": component '" + c.name + "' on link '" + c.link +
-                    "': Simbody rejects its mass properties: " + simbodyReason(e));
-      }
-      auto it = perLink.find(c.link);
-      if (it == perLink.end()) {
-        order.push_back(c.link);
-        perLink[c.link] = {c.mass_kg, {c.mass_kg * com_L, I_Lo}};
-      } else {
-        it->second.first += c.mass_kg;
-        it->second.second.first += c.mass_kg * com_L;
-        it->second.second.second += I_Lo;
-      }
-    }
-    for (const std::string& link : order) {
-      const auto& acc = perLink.at(link);
-      const double m = acc.first;
-      MassProperties mp;
-      try {
-        mp = MassProperties(m, acc.second.first / m, acc.second.second);
-      } catch (const std::exception& e) {
-        throw Error(options.suit->sourceName() + ": the EMU components on link '" + link +
-                    "' together: Simbody rejects their mass properties: " + simbodyReason(e));
-      }
-      MobilizedBody::Weld weld(matter_.updMobilizedBody(bodies_.at(link)), Transform(),
-                               Body::Rigid(mp), Transform());
-      suitBodies_.push_back(weld.getMobilizedBodyIndex());
-      suitBodyLinks_.push_back(link);
-    }
-  }
-
-  for (const LoopClosure& lc : options.loopClosures) {
-    for (const std::string* l : {&lc.link1, &lc.link2})
-      if (!bodies_.count(*l))
-        throw Error("loop closure '" + lc.name + "' names link '" + *l + "', which " + src +
-                    " does not have");
-    Constraint::Weld weld(matter_.updMobilizedBody(bodies_.at(lc.link1)), toTransform(lc.X_L1F),
-                          matter_.updMobilizedBody(bodies_.at(lc.link2)), toTransform(lc.X_L2M));
-    loopConstraints_.push_back(weld.getConstraintIndex());
-  }
+  if (options.suit) addSuitBodies(matter_, bodies_, *options.suit, src, suitBodies_, suitBodyLinks_);
+  addLoopClosures(matter_, bodies_, options.loopClosures, src, loopConstraints_);
 
   // Gravity (possibly zero) as a force element, so forward simulations see it too.
   Force::Gravity gravity(forces_, matter_, options.gravity_G);
