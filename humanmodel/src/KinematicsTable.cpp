@@ -28,6 +28,72 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Every column must belong to a coordinate (catches misspelt names).
+void checkColumnsMatchModel(const std::vector<std::string>& labels, const HumanModel& model,
+                            const std::string& source) {
+  for (const std::string& l : labels) {
+    std::string base = l;
+    if (endsWith(l, "_speed")) base = l.substr(0, l.size() - 6);
+    else if (endsWith(l, "_acceleration")) base = l.substr(0, l.size() - 13);
+    if (model.findCoordinateIndex(base) < 0 && model.findCoordinateIndex(l) < 0)
+      throw Error(source + ": column '" + l + "' matches no coordinate of " +
+                  model.getDescription().sourceName() +
+                  " (expected <coordinate>, <coordinate>_speed or <coordinate>_acceleration)");
+  }
+}
+
+// A coordinate named like another's speed or acceleration column ("x" and "x_speed") makes
+// the column "x_speed" mean two things; reject the pair rather than guess.
+void rejectAmbiguousCoordinateNames(const HumanModel& model, const std::string& source) {
+  const auto& coords = model.getCoordinates();
+  for (const auto& c : coords)
+    for (const char* suffix : {"_speed", "_acceleration"})
+      if (model.findCoordinateIndex(c.name + suffix) >= 0)
+        throw Error(source + ": the model " + model.getDescription().sourceName() + " has coordinates '" + c.name +
+                    "' and '" + c.name + suffix + "', so a column '" + c.name + suffix +
+                    "' would be ambiguous (that coordinate, or the " + (suffix[1] == 's' ? "speed" : "acceleration") +
+                    " of '" + c.name + "'); rename one of them");
+}
+
+// Derivatives of one column from the GCV smoothing spline of the given degree, fitted on the
+// normalized times x (span: the time span they were normalized by): order1 into column `col`
+// of d1 and, if d2 is given, order2 into d2.
+struct SplineDerivatives {
+  const std::string& source;
+  const std::vector<std::size_t>& lines;
+  const SimTK::Vector& x;
+  double span;
+  int frames, splineDegree;
+
+  void operator()(const std::vector<double>& values, const std::string& what, int order1, int order2,
+                  SimTK::Matrix& d1, SimTK::Matrix* d2, int col) const {
+    if (frames < splineDegree + 1)
+      throw Error(source + ": " + std::to_string(frames) + " frames are too few to fit the "
+                  "degree-" + std::to_string(splineDegree) + " smoothing spline for '" + what +
+                  "' (need " + std::to_string(splineDegree + 1) +
+                  "); give _speed and _acceleration columns or more frames");
+    if (!(span > 0) || !std::isfinite(span))
+      throw Error(source + ": the time span " + std::to_string(span) + " s cannot be differentiated over");
+    SimTK::Vector y(frames);
+    for (int r = 0; r < frames; ++r) y[r] = values[static_cast<std::size_t>(r)];
+    SimTK::SplineFitter<SimTK::Real> fitter =
+        SimTK::SplineFitter<SimTK::Real>::fitFromGCV(splineDegree, x, y);
+    const SimTK::Spline_<SimTK::Real>& spline = fitter.getSpline();
+    auto derivative = [&](int order, int r) {
+      double d = spline.calcDerivative(order, x[r]);
+      for (int k = 0; k < order; ++k) d /= span;
+      if (!std::isfinite(d))
+        throw Error(source + ":" + std::to_string(lines[static_cast<std::size_t>(r)]) + ": the derivative of '" + what +
+                    "' from the smoothing spline is not finite (time steps too short for the values?)");
+      return d;
+    };
+    for (int r = 0; r < frames; ++r) {
+      d1(r, col) = derivative(order1, r);
+      if (d2) (*d2)(r, col) = derivative(order2, r);
+    }
+  }
+};
+
 }  // namespace
 
 KinematicsTable KinematicsTable::readFile(const std::string& path) {
@@ -84,26 +150,8 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < labels_.size(); ++i) column[labels_[i]] = i;
 
-  // Every column must belong to a coordinate (catches misspelt names).
-  for (const std::string& l : labels_) {
-    std::string base = l;
-    if (endsWith(l, "_speed")) base = l.substr(0, l.size() - 6);
-    else if (endsWith(l, "_acceleration")) base = l.substr(0, l.size() - 13);
-    if (model.findCoordinateIndex(base) < 0 && model.findCoordinateIndex(l) < 0)
-      throw Error(source_ + ": column '" + l + "' matches no coordinate of " +
-                  model.getDescription().sourceName() +
-                  " (expected <coordinate>, <coordinate>_speed or <coordinate>_acceleration)");
-  }
-
-  // A coordinate named like another's speed or acceleration column ("x" and "x_speed") makes
-  // the column "x_speed" mean two things; reject the pair rather than guess.
-  for (const auto& c : coords)
-    for (const char* suffix : {"_speed", "_acceleration"})
-      if (model.findCoordinateIndex(c.name + suffix) >= 0)
-        throw Error(source_ + ": the model " + model.getDescription().sourceName() + " has coordinates '" + c.name +
-                    "' and '" + c.name + suffix + "', so a column '" + c.name + suffix +
-                    "' would be ambiguous (that coordinate, or the " + (suffix[1] == 's' ? "speed" : "acceleration") +
-                    " of '" + c.name + "'); rename one of them");
+  checkColumnsMatchModel(labels_, model, source_);
+  rejectAmbiguousCoordinateNames(model, source_);
 
   CoordinateTrajectory out;
   out.time_s = time_;
@@ -118,34 +166,7 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
   SimTK::Vector x(frames);
   for (int r = 0; r < frames; ++r) x[r] = frames > 1 ? (time_[static_cast<std::size_t>(r)] - t0) / span : 0.0;
 
-  auto splineDerivatives = [&](const std::vector<double>& values, const std::string& what,
-                               int order1, int order2, SimTK::Matrix& d1, SimTK::Matrix* d2,
-                               int col) {
-    if (frames < splineDegree + 1)
-      throw Error(source_ + ": " + std::to_string(frames) + " frames are too few to fit the "
-                  "degree-" + std::to_string(splineDegree) + " smoothing spline for '" + what +
-                  "' (need " + std::to_string(splineDegree + 1) +
-                  "); give _speed and _acceleration columns or more frames");
-    if (!(span > 0) || !std::isfinite(span))
-      throw Error(source_ + ": the time span " + std::to_string(span) + " s cannot be differentiated over");
-    SimTK::Vector y(frames);
-    for (int r = 0; r < frames; ++r) y[r] = values[static_cast<std::size_t>(r)];
-    SimTK::SplineFitter<SimTK::Real> fitter =
-        SimTK::SplineFitter<SimTK::Real>::fitFromGCV(splineDegree, x, y);
-    const SimTK::Spline_<SimTK::Real>& spline = fitter.getSpline();
-    auto derivative = [&](int order, int r) {
-      double d = spline.calcDerivative(order, x[r]);
-      for (int k = 0; k < order; ++k) d /= span;
-      if (!std::isfinite(d))
-        throw Error(source_ + ":" + std::to_string(lines_[static_cast<std::size_t>(r)]) + ": the derivative of '" + what +
-                    "' from the smoothing spline is not finite (time steps too short for the values?)");
-      return d;
-    };
-    for (int r = 0; r < frames; ++r) {
-      d1(r, col) = derivative(order1, r);
-      if (d2) (*d2)(r, col) = derivative(order2, r);
-    }
-  };
+  const SplineDerivatives splineDerivatives{source_, lines_, x, span, frames, splineDegree};
 
   for (int c = 0; c < n; ++c) {
     const auto& coord = coords[static_cast<std::size_t>(c)];
