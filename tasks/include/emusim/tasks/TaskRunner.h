@@ -12,11 +12,11 @@
 // run() and replay() are const and keep every per-run datum in the run's own State copies (the
 // replay's torque table is a discrete State variable): no member changes, a scene can be run
 // again and again with the same result. Threads: give each its own TaskRunner (runTasks does).
-// Two threads running ONE scene at once do not reproduce the sequential numbers with Simbody
-// 3.7 (measured 2026-12-15 on the handwheel: 1e-7 to 1e-6 rad after 1 s of concurrent
-// integration; concurrent prescribe + realize-to-Acceleration calls on State copies differ
-// far more), although concurrent realize, project and LAPACK factorizations alone agree bit
-// for bit: some state shared inside the System, not in emusim's code, which has none.
+// Two threads must not run ONE scene at once: Simbody 3.7's force subsystem keeps a single
+// force-calculation task per System, pointed at the calling State's arrays on every
+// realization, so concurrent realizations of one System race (models/SOURCES.md [B10];
+// measured: 1e-7 to 1e-6 rad after 1 s of the handwheel). emusim's own code keeps no per-run
+// data outside the States.
 #include "emusim/tasks/Scene.h"
 #include "emusim/tasks/Task.h"
 #include "emusim/tasks/TaskOptions.h"
