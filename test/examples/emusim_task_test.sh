@@ -60,4 +60,21 @@ bad "unit must be 'deg'" "${head}$(echo "$body" | sed 's/^turn_angle,90,deg/turn
 "
 bad "parameter 'driven_body' = 'payload': a handwheel task drives the wheel" "${head}$(echo "$body" | sed 's/^driven_body,wheel/driven_body,payload/')
 "
-echo "emusim_task: 3 task files run and checked, 7 bad task files rejected"
+# Bad command lines: exit 2 (usage) or 1 (a bad value), one error line, nothing written.
+usage() {  # expected-exit expected-fragment args...
+  local code=$1 expect=$2; shift 2
+  set +e; "$tool" "$@" > /dev/null 2> "$work/usage.err"; local got=$?; set -e
+  test "$got" -eq "$code" || { echo "exit $got, expected $code for: $*"; exit 1; }
+  grep -qF -- "$expect" "$work/usage.err" || { echo "expected '$expect', got: $(cat "$work/usage.err")"; exit 1; }
+  test ! -e "$work/usage_out"
+}
+usage 2 "--task FILE is required" --output "$work/usage_out"
+usage 2 "--jobs must be an integer in [1, 64]" --task handwheel --output "$work/usage_out" --jobs 0
+usage 2 "unknown option '--colour'" --task handwheel --output "$work/usage_out" --colour red
+usage 1 "unknown condition 'floating_suited'" --task handwheel --output "$work/usage_out" --conditions floating_suited
+usage 1 "recording interval must be in (0, 0.01] s" --task handwheel --output "$work/usage_out" --interval 0.5
+usage 1 "model file 'tasks/crane.csv' not found" --task crane --output "$work/usage_out"
+mkdir -p "$work/not_ours" && touch "$work/not_ours/precious.txt"
+usage 1 "was not written by emusim_task" --task handwheel --output "$work/not_ours" --conditions rigid_unsuited
+test -e "$work/not_ours/precious.txt"
+echo "emusim_task: 3 task files run and checked, 7 bad task files and 7 bad command lines rejected"
