@@ -6,6 +6,7 @@
 #include "emusim/tasks/TabulatedJointTorques.h"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 namespace emusim {
@@ -52,6 +53,7 @@ SceneBuilder::SceneBuilder(const std::string& taskName, const TaskOptions& optio
     massCenter_B_[link] = b.getBodyMassCenterStation(s);
   }
   addStickFigure();
+  forcesBefore_ = m.getForces().getNumForces();
   scene_->sceneWall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 }
 
@@ -110,10 +112,16 @@ void SceneBuilder::grasp(const std::string& hand, SimTK::MobilizedBody& object, 
 
 void SceneBuilder::setDrive(const Drive& drive) {
   if (scene_->hasDrive_) throw Error(what() + ": a task has exactly one drive");
+  if (!drive.body.isValid() || drive.body >= updMatter().getNumBodies())
+    throw Error(what() + ": the drive names no body of the scene");
   if (!updMatter().getMobilizedBody(drive.body).hasMotion())
     throw Error(what() + ": the driven body has no prescribed motion");
+  const double norm = drive.direction_G.norm();
+  if (drive.kind == Drive::Kind::Translation && !(norm > 0 && std::isfinite(norm)))
+    throw Error(what() + ": the drive's direction must be a finite non-zero vector");
+  if (!std::isfinite(drive.target)) throw Error(what() + ": the drive's target must be finite");
   scene_->drive_ = drive;
-  if (drive.kind == Drive::Kind::Translation) scene_->drive_.direction_G = drive.direction_G.normalize();
+  if (drive.kind == Drive::Kind::Translation) scene_->drive_.direction_G = drive.direction_G / norm;
   scene_->hasDrive_ = true;
 }
 
@@ -124,8 +132,11 @@ void SceneBuilder::holdCoordinate(const std::string& coordinate) {
 }
 
 void SceneBuilder::lockCoordinate(const std::string& coordinate) {
-  human().getCoordinate(coordinate);
-  lockedCoordinates_.push_back(coordinate);
+  const HumanModel::Coordinate& c = human().getCoordinate(coordinate);
+  if (!c.hasScalarQ) throw Error(what() + ": coordinate '" + coordinate + "' is not a scalar angle and cannot be locked");
+  SimTK::Constraint::ConstantCoordinate lock(updMatter().updMobilizedBody(c.mobod),
+                                             SimTK::MobilizerQIndex(c.indexInMobilizer), postureQ_[c.q]);
+  scene_->coordinateLocks_.push_back(lock.getConstraintIndex());
 }
 
 void SceneBuilder::addLoad(SimTK::ForceIndex force) { scene_->loads_.push_back(force); }

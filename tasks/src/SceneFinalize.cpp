@@ -19,18 +19,25 @@ std::unique_ptr<const Scene> SceneBuilder::finalize() {
   finalized_ = true;
   const auto wall0 = std::chrono::steady_clock::now();
   HumanModel& m = scene_->astronaut_->model();
+  // A force the task adds acts in the kinematic phase; inverse dynamics must count it too.
+  for (SimTK::ForceIndex f(forcesBefore_); f < m.getForces().getNumForces(); ++f)
+    if (std::find(scene_->loads_.begin(), scene_->loads_.end(), f) == scene_->loads_.end())
+      throw Error(what() + ": force element " + std::to_string(f) +
+                  " was added to the scene but not declared with addLoad (inverse dynamics would leave it out)");
   scene_->replayTorques_ = &TabulatedJointTorques::addTo(m, scene_->replayForce_);
   m.updSystem().realizeTopology();
   assemble();
   scene_->astronaut_->initializeSuit(scene_->initial_);
   scene_->startShift_rad_.assign(m.getCoordinates().size(), 0.0);
-  // Rigid: the coordinates not locked settle too, unless the task holds some (the holds are
-  // velocity constraints, and a held arm is posed by the task, as the thesis's rigid IK did).
+  // Rigid: the coordinates not locked settle too, unless the task holds some: a held arm is
+  // posed by the task's hand path and holds, as the thesis's rigid inverse kinematics did.
   const bool settle = condition().lowerBody == LowerBody::Compliant || scene_->holds_.empty();
   if (options_.equilibriumStart && settle) settleToEquilibrium();
   m.getSystem().realize(scene_->initial_, SimTK::Stage::Position);
   const SimTK::MobilizedBody& driven = m.getMatter().getMobilizedBody(scene_->drive_.body);
   scene_->driveStart_G = driven.getBodyOriginLocation(scene_->initial_);
+  if (scene_->drive_.kind == Drive::Kind::Angle && driven.getNumQ(scene_->initial_) != 1)
+    throw Error(what() + ": an angle drive needs a one-coordinate mobilizer (a pin)");
   scene_->driveStartAngle_ = driven.getNumQ(scene_->initial_) == 1 ? driven.getOneQ(scene_->initial_, 0) : 0.0;
   scene_->sceneWall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return std::unique_ptr<const Scene>(scene_.release());
@@ -53,31 +60,32 @@ void SceneBuilder::assemble() {
     throw Error(what() + ": assembly failed (the hands cannot be placed at the task's start): " + e.what());
   }
   m.getSystem().realize(s, SimTK::Stage::Position);
-  double worst = 0;
+  // A weld's errors are 3 rotations (rad) then 3 translations (m); a ball's, 3 translations.
+  double position_m = 0, rotation_rad = 0;
   for (SimTK::ConstraintIndex cx : scene_->grasps_) {
     const SimTK::Vector err = m.getMatter().getConstraint(cx).getPositionErrorsAsVector(s);
-    for (int i = 0; i < err.size(); ++i) worst = std::max(worst, std::abs(err[i]));
+    const int n = err.size();
+    position_m = std::max(position_m, SimTK::Vec3(err[n - 3], err[n - 2], err[n - 1]).norm());
+    if (n == 6) rotation_rad = std::max(rotation_rad, SimTK::Vec3(err[0], err[1], err[2]).norm());
   }
-  if (worst > 1e-8) {
+  if (position_m > 1e-8 || rotation_rad > 1e-8) {
     std::ostringstream t;
     t.precision(4);
-    t << worst * 1e3;
-    throw Error(what() + ": assembly left a hand " + t.str() + " mm from its grasp (unreachable start?)");
+    t << position_m * 1e3 << " mm and " << rotation_rad << " rad";
+    throw Error(what() + ": assembly left a hand " + t.str() + " from its grasp (unreachable start?)");
   }
 }
 
-// Rigid lower body: ankles, knees, hips and lumbar locked, with the task's own locks. The
+// Rigid lower body: ankles, knees, hips and lumbar locked (their mobilizers). The
 // pelvis loop is then made of locked mobilizers only, whose multipliers Simbody leaves
 // undefined (NaN; models/SOURCES.md [B5]): the loop carries no information while locked.
 void SceneBuilder::lockForCondition(SimTK::State& state) const {
   const HumanModel& m = scene_->human();
   std::set<SimTK::MobilizedBodyIndex> locked;
   const bool rigid = condition().lowerBody == LowerBody::Rigid;
-  for (const HumanModel::Coordinate& c : m.getCoordinates()) {
-    const bool asked = std::find(lockedCoordinates_.begin(), lockedCoordinates_.end(), c.name) != lockedCoordinates_.end();
-    if (((rigid && isLowerBodyCoordinate(c.name)) || asked) && locked.insert(c.mobod).second)
+  for (const HumanModel::Coordinate& c : m.getCoordinates())
+    if (rigid && isLowerBodyCoordinate(c.name) && locked.insert(c.mobod).second)
       m.getMatter().getMobilizedBody(c.mobod).lock(state, SimTK::Motion::Position);
-  }
   scene_->locked_.assign(locked.begin(), locked.end());
   if (rigid)
     for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) m.getMatter().getConstraint(cx).disable(state);
@@ -115,11 +123,14 @@ void SceneBuilder::settleToEquilibrium() {
     }
   };
   const SimTK::Vector startQ = initial.getQ();
+  // Holds are speed constraints, satisfied at rest: off for the static solve, on again after.
+  for (SimTK::ConstraintIndex cx : scene_->holds_) m.getMatter().getConstraint(cx).disable(initial);
   try {
     scene_->equilibrium_ = solveStaticEquilibrium(m.getSystem(), initial, freeQ, freeU, onLegs);
   } catch (const Error& e) {
     throw Error(what() + ": no equilibrium start found from the initial posture (" + e.what() + ")");
   }
+  for (SimTK::ConstraintIndex cx : scene_->holds_) m.getMatter().getConstraint(cx).enable(initial);
   const auto& coords = m.getCoordinates();
   for (std::size_t i = 0; i < coords.size(); ++i)
     if (coords[i].hasScalarQ) scene_->startShift_rad_[i] = initial.getQ()[coords[i].q] - startQ[coords[i].q];

@@ -41,7 +41,9 @@ std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, boo
         run.result = runner->run();
         if (replay) {
           const auto t0 = std::chrono::steady_clock::now();
-          run.replayMaxAngleError_deg = runner->replayMaxAngleError_deg(run.result);
+          const TaskRunner::ReplayCheck check = runner->replayCheck(run.result);
+          run.replayMaxAngleError_deg = check.maxAngleError_deg;
+          run.replayMaxDriveError = check.maxDriveError;
           run.replayWall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         if (onDone) {

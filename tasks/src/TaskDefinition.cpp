@@ -41,6 +41,9 @@ private:
   }
 };
 
+constexpr ParameterSpec::Bound P = ParameterSpec::Bound::Positive, N = ParameterSpec::Bound::NonNegative,
+                                Z = ParameterSpec::Bound::NonZero;
+
 const std::vector<ParameterSpec> kCommon{{"task_type", "-", true}, {"driven_body", "-", true}, {"conditions", "-", false},
                                          {"locks", "-", false},     {"holds", "-", false}};
 
@@ -54,9 +57,9 @@ SimTK::Vec3 vec(const TaskFile& f, const std::string& prefix) {
 }
 
 PayloadParameters payloadParameters(const TaskFile& f) {
-  f.validate(with({{"payload_mass", "kg", true},     {"payload_size_x", "m", true},   {"payload_size_y", "m", true},
-                   {"payload_size_z", "m", true},    {"path_waypoints", "-", false},  {"path_distance", "m", false},
-                   {"path_duration", "s", false},    {"path_direction_x", "1", false}, {"path_direction_y", "1", false},
+  f.validate(with({{"payload_mass", "kg", true, P},     {"payload_size_x", "m", true, P},   {"payload_size_y", "m", true, P},
+                   {"payload_size_z", "m", true, P},    {"path_waypoints", "-", false},  {"path_distance", "m", false},
+                   {"path_duration", "s", false, P},    {"path_direction_x", "1", false}, {"path_direction_y", "1", false},
                    {"path_direction_z", "1", false}}));
   PayloadParameters p;
   p.mass_kg = f.number("payload_mass");
@@ -76,10 +79,10 @@ std::shared_ptr<const Task> payloadTask(const TaskFile& f, const std::string& na
 }
 
 std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& name) {
-  f.validate(with({{"module_mass", "kg", true},      {"module_size_x", "m", true},     {"module_size_y", "m", true},
-                   {"module_size_z", "m", true},     {"rail_direction_x", "1", true},  {"rail_direction_y", "1", true},
-                   {"rail_direction_z", "1", true},  {"pull_distance", "m", true},     {"pull_duration", "s", true},
-                   {"rail_damping", "N s/m", true}}));
+  f.validate(with({{"module_mass", "kg", true, P},      {"module_size_x", "m", true, P},     {"module_size_y", "m", true, P},
+                   {"module_size_z", "m", true, P},     {"rail_direction_x", "1", true},  {"rail_direction_y", "1", true},
+                   {"rail_direction_z", "1", true},  {"pull_distance", "m", true, P},     {"pull_duration", "s", true, P},
+                   {"rail_damping", "N s/m", true, N}}));
   ModuleParameters p;
   p.mass_kg = f.number("module_mass");
   p.size_m = vec(f, "module_size");
@@ -91,10 +94,10 @@ std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& nam
 }
 
 std::shared_ptr<const Task> handwheelTask(const TaskFile& f, const std::string& name) {
-  f.validate(with({{"hand", "-", true},            {"wheel_radius", "m", true},     {"wheel_mass", "kg", true},
+  f.validate(with({{"hand", "-", true},            {"wheel_radius", "m", true, P},     {"wheel_mass", "kg", true, P},
                    {"wheel_axis_x", "1", true},    {"wheel_axis_y", "1", true},     {"wheel_axis_z", "1", true},
                    {"knob_direction_x", "1", true}, {"knob_direction_y", "1", true}, {"knob_direction_z", "1", true},
-                   {"turn_angle", "deg", true},    {"turn_duration", "s", true},    {"bearing_damping", "N m s/rad", true}}));
+                   {"turn_angle", "deg", true, Z},    {"turn_duration", "s", true, P},    {"bearing_damping", "N m s/rad", true, N}}));
   HandwheelParameters p;
   p.hand = f.text("hand");
   if (p.hand != "r_hand" && p.hand != "l_hand") throw Error(f.where("hand") + ": unknown hand (known: r_hand, l_hand)");
@@ -156,17 +159,26 @@ TaskDefinition loadTaskFile(const std::string& path) {
     for (const std::string& n : taskTypes()) known += (known.empty() ? "" : ", ") + n;
     throw Error(f.where("task_type") + " is not a known task type (known: " + known + ")");
   }
-  std::shared_ptr<const Task> task = it->second.make(f, stem(path));
+  std::shared_ptr<const Task> task;
+  try {
+    task = it->second.make(f, stem(path));
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    throw Error(what.rfind(path, 0) == 0 ? what : path + ": " + what);  // a task's own check: name the file
+  }
   if (f.text("driven_body") != it->second.drivenBody)
     throw Error(f.where("driven_body") + ": a " + d.type + " task drives the " + it->second.drivenBody);
   d.conditions = f.list("conditions");
   if (!f.has("conditions")) d.conditions = studyConditions();
-  for (const std::string& c : d.conditions) {
+  for (std::size_t i = 0; i < d.conditions.size(); ++i) {
     try {
-      TaskCondition::fromName(c);
+      TaskCondition::fromName(d.conditions[i]);
     } catch (const Error& e) {
       throw Error(f.where("conditions") + ": " + e.what());
     }
+    for (std::size_t j = 0; j < i; ++j)
+      if (d.conditions[i] == d.conditions[j])
+        throw Error(f.where("conditions") + ": condition '" + d.conditions[i] + "' is given twice");
   }
   if (d.conditions.empty()) throw Error(f.where("conditions") + ": no condition to run");
   d.task = std::make_shared<TaskWithLocks>(task, f);

@@ -51,8 +51,14 @@ void TaskFile::validate(const std::vector<ParameterSpec>& specs) const {
     if (r.unit != spec->unit)
       throw Error(at + ": unit must be '" + spec->unit + "', found '" + printable(r.unit) + "'");
     double v = 0;
-    if (std::string(spec->unit) != "-" && !parseNumber(r.value, v))
-      throw Error(at + ": '" + printable(r.value) + "' is not a finite number");
+    if (std::string(spec->unit) == "-") continue;
+    if (!parseNumber(r.value, v)) throw Error(at + ": '" + printable(r.value) + "' is not a finite number");
+    using B = ParameterSpec::Bound;
+    const char* need = spec->bound == B::Positive && !(v > 0)      ? "> 0"
+                       : spec->bound == B::NonNegative && !(v >= 0) ? ">= 0"
+                       : spec->bound == B::NonZero && !(v != 0)     ? "non-zero"
+                                                                    : nullptr;
+    if (need) throw Error(at + " = '" + printable(r.value) + "' must be " + need + " (" + spec->unit + ")");
   }
   for (const ParameterSpec& s : specs)
     if (s.required && !seen.count(s.name))

@@ -12,7 +12,7 @@
 namespace emusim {
 
 // On a State with every multiplier the split needs: the loop closures on (both legs share the
-// load), the holds off (held by muscles).
+// load), the holds and the coordinate locks off (held by muscles).
 void TaskRunner::inverseDynamics(const std::vector<Snapshot>& snaps, TaskResult& r,
                                  const std::function<void(double)>& progress) const {
   const HumanModel& m = scene_->human();
@@ -21,6 +21,7 @@ void TaskRunner::inverseDynamics(const std::vector<Snapshot>& snaps, TaskResult&
   SimTK::State idState = scene_->initialState();
   for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) matter.getConstraint(cx).enable(idState);
   for (SimTK::ConstraintIndex cx : scene_->holds()) matter.getConstraint(cx).disable(idState);
+  for (SimTK::ConstraintIndex cx : scene_->coordinateLocks()) matter.getConstraint(cx).disable(idState);
   system.realize(idState, SimTK::Stage::Instance);
   std::vector<SimTK::UIndex> humanU;
   for (const HumanModel::Coordinate& c : m.getCoordinates()) humanU.push_back(c.u);
@@ -62,7 +63,7 @@ void TaskRunner::inverseDynamics(const std::vector<Snapshot>& snaps, TaskResult&
 // Forward dynamics driven by the result's joint torques, with the drive, the locks and the
 // holds removed: the passive element acts on the actual state and the tabulated remainder is
 // applied on top (TabulatedJointTorques.h).
-std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result) const {
+std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result, std::vector<double>* driveProgress) const {
   const HumanModel& m = scene_->human();
   const SimTK::MultibodySystem& system = scene_->system();
   const SimTK::SimbodyMatterSubsystem& matter = scene_->matter();
@@ -73,6 +74,7 @@ std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result) co
   for (const HumanModel::Coordinate& c : m.getCoordinates()) matter.getMobilizedBody(c.mobod).unlock(s);
   for (SimTK::ConstraintIndex cx : m.getLoopClosureConstraints()) matter.getConstraint(cx).enable(s);
   for (SimTK::ConstraintIndex cx : scene_->holds()) matter.getConstraint(cx).disable(s);
+  for (SimTK::ConstraintIndex cx : scene_->coordinateLocks()) matter.getConstraint(cx).disable(s);
   for (SimTK::MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b)
     if (matter.getMobilizedBody(b).hasMotion()) matter.getMobilizedBody(b).getMotion().disable(s);
   m.getForces().getForce(scene_->replayForce()).enable(s);
@@ -87,7 +89,9 @@ std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result) co
     std::vector<double> row;
     for (const HumanModel::Coordinate& c : m.getCoordinates()) row.push_back(rec.getQ()[c.q]);
     q.push_back(std::move(row));
+    if (driveProgress) driveProgress->push_back(scene_->driveProgress(rec));
   };
+  if (driveProgress) driveProgress->clear();
   try {
     integrateFrames(system, integrator, s, result.time_s, 1, record);
   } catch (const std::exception& e) {
@@ -100,12 +104,16 @@ std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result) co
   return q;
 }
 
-double TaskRunner::replayMaxAngleError_deg(const TaskResult& result) const {
-  const auto q = replay(result);
-  double worst = 0;
-  for (std::size_t f = 0; f < q.size(); ++f)
-    for (std::size_t c = 0; c < q[f].size(); ++c) worst = std::max(worst, std::abs(q[f][c] - result.q_rad[f][c]));
-  return worst * 180.0 / M_PI;
+TaskRunner::ReplayCheck TaskRunner::replayCheck(const TaskResult& result) const {
+  std::vector<double> drive;
+  const auto q = replay(result, &drive);
+  ReplayCheck c;
+  for (std::size_t f = 0; f < q.size(); ++f) {
+    for (std::size_t i = 0; i < q[f].size(); ++i)
+      c.maxAngleError_deg = std::max(c.maxAngleError_deg, std::abs(q[f][i] - result.q_rad[f][i]) * 180.0 / M_PI);
+    c.maxDriveError = std::max(c.maxDriveError, std::abs(drive[f] - result.driveProgress[f]));
+  }
+  return c;
 }
 
 }  // namespace emusim

@@ -30,23 +30,27 @@ std::string countText(double n) {
 
 }  // namespace
 
-void TaskOptions::validate(double duration_s) const {
-  if (!(duration_s > 0) || !std::isfinite(duration_s)) throw Error("task: the duration must be > 0 s");
+void TaskOptions::validate(double duration_s, const std::string& task) const {
+  const std::string who = task.empty() ? "task: " : "task " + task + ": ";
+  if (!(duration_s > 0) || !std::isfinite(duration_s)) throw Error(who + "the duration must be > 0 s");
   if (!(recordInterval_s > 0) || recordInterval_s > 0.01 + 1e-15)
-    throw Error("task: the recording interval must be in (0, 0.01] s");
+    throw Error(who + "the recording interval must be in (0, 0.01] s");
   const double frames = duration_s / recordInterval_s;
   // Each frame keeps about 2 kB (q, u, udot, torques, points) per condition.
   if (frames > kMaxFrames)
-    throw Error("task: the recording interval " + seconds(recordInterval_s) + " gives " + countText(frames) +
+    throw Error(who + "the recording interval " + seconds(recordInterval_s) + " gives " + countText(frames) +
                 " frames over the task's " + seconds(duration_s) + "; at most " + std::to_string(kMaxFrames) +
                 " are allowed");
+  if (frames < 1 - 1e-9)
+    throw Error(who + "the task's duration " + seconds(duration_s) + " is shorter than the recording interval " +
+                seconds(recordInterval_s));
   if (std::abs(frames - std::round(frames)) > 1e-9 * std::max(1.0, frames))
-    throw Error("task: the recording interval " + seconds(recordInterval_s) + " does not divide the task's duration " +
+    throw Error(who + "the recording interval " + seconds(recordInterval_s) + " does not divide the task's duration " +
                 seconds(duration_s) + " (so the last frame would miss the end of the motion)");
   if (!(integratorAccuracy > 0) || integratorAccuracy > 1e-2)
-    throw Error("task: integrator accuracy must be in (0, 1e-2]");
+    throw Error(who + "integrator accuracy must be in (0, 1e-2]");
   if (!(hold_s >= 0) || !(hold_s <= kMaxHold_s))
-    throw Error("task: the hold time must be in [0, " + std::to_string(static_cast<int>(kMaxHold_s)) + "] s");
+    throw Error(who + "the hold time must be in [0, " + std::to_string(static_cast<int>(kMaxHold_s)) + "] s");
 }
 
 int TaskOptions::frameCount(double duration_s) const {

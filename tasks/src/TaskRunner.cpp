@@ -11,11 +11,7 @@ namespace emusim {
 
 TaskRunner::TaskRunner(const Task& task, const TaskOptions& options)
     : options_(options), duration_s_(task.duration_s()), taskName_(task.name()) {
-  try {
-    options_.validate(duration_s_);
-  } catch (const Error& e) {
-    throw Error("task " + taskName_ + ": " + std::string(e.what()).substr(6));  // "task: ..." -> named
-  }
+  options_.validate(duration_s_, taskName_);
   SceneBuilder builder(taskName_, options_);
   task.addToScene(builder);
   scene_ = builder.finalize();

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -81,10 +82,13 @@ Arguments parse(int argc, char** argv) {
       std::exit(0);
     } else if (f == "--task") a.task = value();
     else if (f == "--output") a.output = value();
-    else if (f == "--conditions") a.conditions = split(value());
+    else if (f == "--conditions") {
+      a.conditions = split(value());
+      if (a.conditions.empty()) throw UsageError{"--conditions needs at least one condition"};
+    }
     else if (f == "--jobs") {
       const double n = number(f, value());
-      if (n < 1 || n > 64 || n != static_cast<int>(n)) throw UsageError{"--jobs must be an integer in [1, 64]"};
+      if (!(n >= 1 && n <= 64) || n != std::floor(n)) throw UsageError{"--jobs must be an integer in [1, 64]"};
       a.jobs = static_cast<int>(n);
     } else if (f == "--interval") a.interval_s = number(f, value());
     else if (f == "--replay") a.replay = true;
@@ -166,13 +170,13 @@ double maxOf(const std::vector<double>& v) {
 std::string checksCsv(const std::vector<emusim::TaskRun>& runs) {
   std::string s = "condition,drive,drive_unit,drive_final,drive_target,max_grasp_error_m,max_constraint_error,"
                   "max_unactuated_residual,joint_work_J,kinetic_energy_change_J,suit_work_J,environment_work_J,"
-                  "energy_residual_J,replay_max_angle_error_deg\n";
+                  "energy_residual_J,replay_max_angle_error_deg,replay_max_drive_error\n";
   for (const emusim::TaskRun& run : runs) {
     const emusim::TaskResult& r = run.result;
     const emusim::EnergyBalance e = emusim::calcEnergyBalance(r);
     const double values[] = {r.driveProgress.back(), r.driveTarget, maxOf(r.graspError_m), maxOf(r.constraintError),
                              maxOf(r.unactuatedResidual), e.jointWork_J, e.kineticEnergyChange_J, e.suitWork_J,
-                             e.environmentWork_J, e.residual_J, run.replayMaxAngleError_deg};
+                             e.environmentWork_J, e.residual_J, run.replayMaxAngleError_deg, run.replayMaxDriveError};
     s += r.condition + "," + r.driveName + "," + r.driveUnit;
     for (double v : values) {
       emusim::checkResultFinite(v, "checks of " + r.condition);
@@ -187,6 +191,9 @@ int run(int argc, char** argv) {
   const Arguments a = parse(argc, argv);
   const emusim::TaskDefinition def = emusim::loadTaskFile(taskPath(a.task));
   const std::vector<std::string> conditions = a.conditions.empty() ? def.conditions : a.conditions;
+  for (std::size_t i = 0; i < conditions.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (conditions[i] == conditions[j]) throw UsageError{"condition '" + conditions[i] + "' is given twice"};
   std::vector<emusim::TaskJob> jobs;
   for (const std::string& c : conditions) {
     emusim::TaskOptions o;
@@ -194,16 +201,24 @@ int run(int argc, char** argv) {
     o.recordInterval_s = a.interval_s;
     jobs.push_back({def.task, o});
   }
-  const fs::path target(a.output);
+  // "res/hw/" and "res/hw" are one folder: without the trailing separator its parent and the
+  // temporary folder beside it are right.
+  fs::path target = fs::path(a.output).lexically_normal();
+  if (!target.has_filename()) target = target.parent_path();
+  if (target.empty() || target == "." || target == "..") throw UsageError{"--output must name a folder, got '" + a.output + "'"};
   checkReplaceable(target);
   std::cout << "task " << def.task->name() << " (" << def.type << ", " << def.file << "): " << conditions.size()
             << " condition(s) on " << a.jobs << " thread(s)\n";
-  const std::vector<emusim::TaskRun> runs =
-      emusim::runTasks(jobs, a.jobs, a.replay, [&](std::size_t k, const emusim::TaskRun& r) {
-        std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", conditions[k].c_str(),
-                    r.result.integratorSteps, r.result.simulationWall_s, r.result.inverseDynamicsWall_s);
-        std::fflush(stdout);
-      });
+  std::vector<emusim::TaskRun> runs;
+  try {
+    runs = emusim::runTasks(jobs, a.jobs, a.replay, [&](std::size_t k, const emusim::TaskRun& r) {
+      std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", conditions[k].c_str(),
+                  r.result.integratorSteps, r.result.simulationWall_s, r.result.inverseDynamicsWall_s);
+      std::fflush(stdout);
+    });
+  } catch (const emusim::Error& e) {
+    throw emusim::Error(def.file + ": " + e.what());  // e.g. an unreachable target: name the task file
+  }
   const std::string summary = summaryCsv(runs), checks = checksCsv(runs);  // non-finite: an error, nothing written
   std::error_code ec;
   fs::create_directories(target.parent_path().empty() ? fs::path(".") : target.parent_path(), ec);

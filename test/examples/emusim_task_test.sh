@@ -15,19 +15,21 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
   for c in ${conditions//,/ }; do
     for f in coordinates.mot inverse_dynamics.sto cumulative_work.csv stick_points.csv; do test -s "$out/$c/$f"; done
   done
-  # Columns: 4 drive_final, 5 drive_target, 6 grasp error (m), 7 constraint error, 8 residual,
-  # 13 energy residual (J), 14 replay error (deg).
+  # Columns: 6 grasp error (m), 7 constraint error, 8 unactuated residual, 13 energy residual
+  # (J), 14 replay angle error (deg), 15 replay drive error (m or rad: the drive, no longer
+  # prescribed in the replay, must follow from the joint torques alone).
   awk -F, -v energy="$energy" -v replay="$replay" 'NR > 1 {
-    d = $4 - $5; if (d < 0) d = -d
     e = $13; if (e < 0) e = -e
-    if (d > 1e-9 || $6 > 1e-8 || $7 > 1e-8 || $8 > 1e-6 || e > energy || $14 > replay || $14 < 0) {
+    if ($6 > 1e-8 || $7 > 1e-8 || $8 > 1e-9 || e > energy || $14 > replay || $14 < 0 || $15 > 5e-5 || $15 < 0) {
       print "check failed: " $0; bad = 1 }
     n++ } END { exit bad || n == 0 }' "$out/checks.csv"
 }
-# Tolerances: the constraint tolerance is 1e-10 (grasps within 1e-8 m); the drive is exact; the
-# energy residual and the replay error are the frames' discretization (10 ms): measured when this
-# test was written, below 2e-5 J and 3e-4 deg for every task and condition (1e-4 J, 1e-2 deg
-# here). Before the rigid condition's free arm started in equilibrium, the handwheel's rigid run
+# Tolerances: the constraint tolerance is 1e-10 (grasps within 1e-8 m); the unactuated residual
+# is the KKT solve's round-off on generalized forces of at most O(100) N (observed 5e-15; 1e-9
+# here); the energy residual and the replay errors are the frames' discretization (10 ms):
+# measured when this test was written, at most 4.6e-5 J (Spartan, rigid suited), 6.2e-4 deg
+# (Spartan, compliant suited) and 8.2e-6 m of drive (module, compliant suited); 1e-4 J, 1e-2 deg
+# and 5e-5 here. Before the rigid condition's free arm started in equilibrium, the handwheel's rigid run
 # gave 6.5e-3 J and 0.17 deg: a start-up transient, which this test would now catch.
 check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
 check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
@@ -56,6 +58,8 @@ locks,r_elbow_flexion nonsense,-,x
 "
 bad "unreachable target" "${head}$(echo "$body" | sed 's/^knob_direction_x,1,1/knob_direction_x,-1,1/')
 "
+bad "bad.csv:7: parameter 'wheel_mass' = '-2' must be > 0 (kg)" "${head}$(echo "$body" | sed 's/^wheel_mass,2.0/wheel_mass,-2/')
+"
 bad "unit must be 'deg'" "${head}$(echo "$body" | sed 's/^turn_angle,90,deg/turn_angle,90,rad/')
 "
 bad "parameter 'driven_body' = 'payload': a handwheel task drives the wheel" "${head}$(echo "$body" | sed 's/^driven_body,wheel/driven_body,payload/')
@@ -77,4 +81,9 @@ usage 1 "model file 'tasks/crane.csv' not found" --task crane --output "$work/us
 mkdir -p "$work/not_ours" && touch "$work/not_ours/precious.txt"
 usage 1 "was not written by emusim_task" --task handwheel --output "$work/not_ours" --conditions rigid_unsuited
 test -e "$work/not_ours/precious.txt"
-echo "emusim_task: 3 task files run and checked, 7 bad task files and 7 bad command lines rejected"
+# A trailing slash names the same folder (the earlier output is replaced, not lost).
+"$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
+"$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
+test -f "$work/slash/checks.csv" && test -f "$work/slash/.emusim-task"
+test -z "$(ls -d "$work"/slash.tmp-* "$work"/slash/.tmp-* 2>/dev/null)"
+echo "emusim_task: 3 task files run and checked, 8 bad task files and 7 bad command lines rejected"

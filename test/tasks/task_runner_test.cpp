@@ -3,7 +3,12 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/HandwheelTask.h"
 #include "emusim/tasks/PathMotion.h"
+#include "emusim/tasks/TaskDefinition.h"
 #include "emusim/tasks/TaskRunner.h"
+
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -29,7 +34,7 @@ HandwheelParameters wheel() {
 // A task that breaks one rule of the builder.
 class Misuse : public Task {
 public:
-  enum Kind { NoDrive, TwoDrives, UnknownHand, UnknownCoordinate };
+  enum Kind { NoDrive, TwoDrives, UnknownHand, UnknownCoordinate, UndeclaredForce, ZeroDirection };
   explicit Misuse(Kind k) : kind_(k) {}
   std::string name() const override { return "misuse"; }
   double duration_s() const override { return 1.0; }
@@ -43,8 +48,10 @@ public:
                                    SimTK::Transform());
     SimTK::Motion::Custom(box, new PathMotion(PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.01, 1.0)));
     scene.grasp("r_hand", box, X_GB, SceneBuilder::GraspKind::Weld);
+    if (kind_ == UndeclaredForce) SimTK::Force::MobilityLinearDamper(scene.updForces(), box, SimTK::MobilizerUIndex(3), 1.0);
     Drive d;
     d.body = box.getMobilizedBodyIndex();
+    if (kind_ == ZeroDirection) d.direction_G = SimTK::Vec3(0);
     scene.setDrive(d);
     if (kind_ == TwoDrives) scene.setDrive(d);
   }
@@ -92,6 +99,45 @@ TEST_CASE("The scene builder rejects a task that breaks its rules, naming the ta
   CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::TwoDrives), o), Contains("exactly one drive"));
   CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::UnknownHand), o), Contains("unknown hand 'r_foot'"));
   CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::UnknownCoordinate), o), Contains("r_tail_flexion"));
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::UndeclaredForce), o), Contains("not declared with addLoad"));
+  CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::ZeroDirection), o), Contains("finite non-zero vector"));
   o.recordInterval_s = 0.03;
   CHECK_THROWS_WITH(TaskRunner(Misuse(Misuse::NoDrive), o), Contains("task misuse: the recording interval"));
+  o.recordInterval_s = 0.01;
+  HandwheelParameters p = wheel();
+  p.duration_s = 0.004;  // shorter than one frame
+  CHECK_THROWS_WITH(TaskRunner(HandwheelTask(p, "wheel"), o), Contains("shorter than the recording interval"));
+}
+
+TEST_CASE("A task file's locks hold one coordinate of a ball joint, its holds one speed, in every condition") {
+  // The handwheel for 1 s, with the right shoulder's axial rotation locked and the left's held.
+  const std::string file = "/tmp/emusim_locks_" + std::to_string(::getpid()) + ".csv";
+  std::ifstream in(std::string(EMUSIM_MODELS_DIR_FOR_TESTS) + "/tasks/handwheel.csv");
+  std::ofstream out(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("turn_duration,", 0) == 0) line = "turn_duration,1,s,test";
+    if (line.rfind("turn_angle,", 0) == 0) line = "turn_angle,20,deg,test";
+    out << line << "\n";
+  }
+  out << "locks,r_shoulder_rotation,-,test\nholds,l_shoulder_rotation,-,test\n";
+  out.close();
+  const TaskDefinition def = loadTaskFile(file);
+  std::remove(file.c_str());
+  for (const char* condition : {"rigid_unsuited", "compliant_suited"}) {
+    TaskOptions o;
+    o.condition = TaskCondition::fromName(condition);
+    const TaskRunner runner(*def.task, o);  // compliant: the equilibrium start runs with a hold
+    const TaskResult r = runner.run();
+    const auto index = [&](const char* c) { return std::find(r.coordinates.begin(), r.coordinates.end(), c) - r.coordinates.begin(); };
+    const auto range = [&](const char* c) {
+      double lo = 1e9, hi = -1e9;
+      for (const auto& q : r.q_rad) lo = std::min(lo, q[index(c)]), hi = std::max(hi, q[index(c)]);
+      return hi - lo;
+    };
+    INFO(condition);
+    CHECK(range("r_shoulder_rotation") < 1e-8);  // locked (constraint tolerance 1e-10)
+    CHECK(range("l_shoulder_rotation") < 1e-8);  // held at zero speed from rest
+    CHECK(range("r_shoulder_flexion") > 1e-3);   // the same ball joint's other coordinates move
+    CHECK(range("r_elbow_flexion") > 1e-3);
+  }
 }

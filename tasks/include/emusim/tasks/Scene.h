@@ -48,6 +48,9 @@ public:
   const std::vector<SimTK::ConstraintIndex>& grasps() const { return grasps_; }
   // Constant-speed holds of the kinematic phase (off in inverse dynamics and in the replay).
   const std::vector<SimTK::ConstraintIndex>& holds() const { return holds_; }
+  // Single-coordinate locks of the kinematic phase (ConstantCoordinate; off in inverse dynamics
+  // and in the replay, like the holds).
+  const std::vector<SimTK::ConstraintIndex>& coordinateLocks() const { return coordinateLocks_; }
   // Environment force elements: loads on the astronaut in inverse dynamics, like the suit.
   const std::vector<SimTK::ForceIndex>& loads() const { return loads_; }
   const std::vector<ReportedPoint>& points() const { return points_; }
@@ -71,7 +74,7 @@ private:
   TaskCondition condition_;
   std::string taskName_;
   SimTK::State initial_;
-  std::vector<SimTK::ConstraintIndex> grasps_, holds_;
+  std::vector<SimTK::ConstraintIndex> grasps_, holds_, coordinateLocks_;
   std::vector<SimTK::MobilizedBodyIndex> locked_;
   std::vector<SimTK::ForceIndex> loads_;
   std::vector<ReportedPoint> points_;

@@ -51,7 +51,9 @@ public:
   // Held at zero speed in the kinematic phase only (e.g. a redundant arm rotation the hand path
   // does not determine); free in inverse dynamics and in the replay.
   void holdCoordinate(const std::string& coordinate);
-  // Locked in the kinematic phase only (the rigid lower body's joints are locked by the builder).
+  // Held at its initial-posture angle in the kinematic phase only (a ConstantCoordinate
+  // constraint on that one coordinate: the other coordinates of a ball joint stay free); free in
+  // inverse dynamics and in the replay. The rigid lower body's joints are locked by the builder.
   void lockCoordinate(const std::string& coordinate);
   // An environment force element acting on the astronaut or the environment (e.g. a wheel's
   // friction): a load in inverse dynamics.
@@ -79,7 +81,7 @@ private:
   // additions change the topology, after which no State of the posture can be realized.
   std::map<std::string, SimTK::Transform> X_GB_;
   std::map<std::string, SimTK::Vec3> massCenter_B_;
-  std::vector<std::string> lockedCoordinates_;
+  int forcesBefore_ = 0;  // force elements of the astronaut; the task's must be declared loads
   bool finalized_ = false;
 };
 

@@ -21,6 +21,7 @@ struct TaskJob {
 struct TaskRun {
   TaskResult result;
   double replayMaxAngleError_deg = -1;  // forward-dynamics round trip, < 0: not run
+  double replayMaxDriveError = -1;      // the drive in that round trip (m or rad), < 0: not run
   double replayWall_s = 0;
 };
 

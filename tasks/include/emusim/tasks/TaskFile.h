@@ -9,9 +9,11 @@
 namespace emusim {
 
 struct ParameterSpec {
+  enum class Bound { Any, Positive, NonNegative, NonZero };
   const char* name;
   const char* unit;  // "-": text; otherwise the unit a number must be given in
   bool required;
+  Bound bound = Bound::Any;  // numbers only
 };
 
 class TaskFile {
@@ -22,7 +24,8 @@ public:
 
   const std::string& path() const { return path_; }
   // Throws for the first row whose parameter is not in `specs` or is repeated, has the wrong
-  // unit, or is a number that does not parse or is not finite; then for a missing required one.
+  // unit, or is a number that does not parse, is not finite or is outside its bound; then for
+  // a missing required one.
   void validate(const std::vector<ParameterSpec>& specs) const;
 
   bool has(const std::string& name) const;

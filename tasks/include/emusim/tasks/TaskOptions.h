@@ -28,9 +28,9 @@ struct TaskOptions {
   std::string suitFile;             // empty: models/emu/suit.csv
   ModelScaling scaling;             // estimated parameters as in the files by default
 
-  // Throws emusim::Error naming the option for a value out of range, for a task of the given
-  // duration (the interval must divide it, giving at most 100000 frames).
-  void validate(double duration_s) const;
+  // Throws emusim::Error naming the task and the option for a value out of range, for a task
+  // of the given duration (the interval must divide it, giving 1 to 100000 frames).
+  void validate(double duration_s, const std::string& task = "") const;
   // Recorded frames after t = 0 (the frame at t = 0 is one more).
   int frameCount(double duration_s) const;
 };

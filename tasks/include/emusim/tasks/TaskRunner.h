@@ -45,10 +45,14 @@ public:
   // Phases 1 and 2. `progress(fraction)` is called now and then (may be empty).
   TaskResult run(const std::function<void(double)>& progress = {}) const;
 
-  // Phase 3: the coordinates at the result's frame times, [frame][coordinate] (rad).
-  std::vector<std::vector<double>> replay(const TaskResult& result) const;
-  // The largest |replayed - recorded| angle over all frames and coordinates (deg).
-  double replayMaxAngleError_deg(const TaskResult& result) const;
+  // Phase 3: the coordinates at the result's frame times, [frame][coordinate] (rad), and, if
+  // asked, the drive's progress per frame in the replay (no longer prescribed: the torques move it).
+  std::vector<std::vector<double>> replay(const TaskResult& result, std::vector<double>* driveProgress = nullptr) const;
+  struct ReplayCheck {
+    double maxAngleError_deg = 0;  // largest |replayed - recorded| over frames and coordinates
+    double maxDriveError = 0;      // largest |replayed - prescribed| drive progress (m or rad)
+  };
+  ReplayCheck replayCheck(const TaskResult& result) const;
 
 private:
   struct Snapshot;
