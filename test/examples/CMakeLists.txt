@@ -29,3 +29,11 @@ if(TARGET emusim_task)
             ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task)
   set_tests_properties(examples.emusim_task_files PROPERTIES TIMEOUT 600)
 endif()
+
+# The Spartan study on the task framework gives the numbers it gave before the framework
+# (summary.csv of commit 1da23ec, the last before it) to 1e-9 of each column's scale. Measured
+# when the framework landed: identical, 0 difference; 1e-9 leaves room for another CPU's libm.
+if(TARGET spartan_payload)
+  add_test(NAME examples.spartan_payload_same_numbers_as_before_the_framework
+    COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden' && '$<TARGET_FILE:spartan_payload>' --output '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden' --no-figures > /dev/null && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/compare_csv.py' '${PROJECT_SOURCE_DIR}/test/data/spartan_golden/summary_1da23ec.csv' '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden/summary.csv' 1e-9")
+endif()

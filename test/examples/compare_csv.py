@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""compare_csv.py EXPECTED ACTUAL RELATIVE: the two CSV files have the same header and text cells,
+and every numeric cell agrees within RELATIVE times the largest magnitude of its column (so a
+value near zero is compared at the column's scale, not its own). Prints the worst difference;
+exit 1 on any mismatch."""
+import csv
+import sys
+
+
+def main():
+    expected_path, actual_path, rel = sys.argv[1], sys.argv[2], float(sys.argv[3])
+    expected = list(csv.reader(open(expected_path)))
+    actual = list(csv.reader(open(actual_path)))
+    if expected[0] != actual[0] or len(expected) != len(actual):
+        print(f"error: {actual_path}: header or row count differs from {expected_path}", file=sys.stderr)
+        return 1
+    worst = (0.0, "")
+    for j, name in enumerate(expected[0]):
+        try:
+            e = [float(r[j]) for r in expected[1:]]
+            a = [float(r[j]) for r in actual[1:]]
+        except ValueError:
+            if [r[j] for r in expected[1:]] != [r[j] for r in actual[1:]]:
+                print(f"error: column {name}: text differs", file=sys.stderr)
+                return 1
+            continue
+        scale = max(abs(x) for x in e) or 1.0
+        d = max(abs(x - y) for x, y in zip(e, a)) / scale
+        if d > worst[0]:
+            worst = (d, name)
+    print(f"largest difference: {worst[0]:.3e} of the column's scale ({worst[1] or 'none'})")
+    return 0 if worst[0] <= rel else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
