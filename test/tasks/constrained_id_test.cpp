@@ -76,3 +76,50 @@ TEST_CASE("Constrained inverse dynamics splits a two-arm grasp equally, whatever
     CHECK_THROWS(ConstrainedInverseDynamicsSolver(g.matter, {g.arm1.getFirstUIndex(g.state), g.arm1.getFirstUIndex(g.state)}));
   }
 }
+
+// A planar two-arm grasp with lever arms: two arms of different lengths and masses pinned at
+// one shoulder point (the z axis), both welded at their tips to a free body whose centre is off
+// the axis. The assembly turns as one rigid body about z, so the torques about the shoulder must
+// sum to I_total * alpha whatever the speed (centripetal forces have no moment about the axis),
+// and the split rule gives each arm half: I_total = m1 L1^2/3 + m2 L2^2/3 + I_cz + M |c|^2.
+TEST_CASE("Constrained inverse dynamics: a planar two-arm grasp with lever arms splits the moment equally") {
+  const double m1 = 1.5, L1 = 0.6, m2 = 3.0, L2 = 0.8, M = 25.0, Icz = 0.9, alpha = 0.7, omega = 2.0;
+  const SimTK::Vec3 c(0.5, 0.3, 0);  // the free body's centre of mass, off the axis (m)
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  auto arm = [&](double m, double L, double angle_rad) {
+    const SimTK::Inertia rod(SimTK::Vec3(1e-4, m * L * L / 3, m * L * L / 3));  // thin rod about its end
+    SimTK::MobilizedBody::Pin pin(matter.updGround(), SimTK::Transform(SimTK::Rotation(angle_rad, SimTK::ZAxis)),
+                                  SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(L / 2, 0, 0), rod)),
+                                  SimTK::Transform());
+    return pin;
+  };
+  SimTK::MobilizedBody::Pin arm1 = arm(m1, L1, 0.0), arm2 = arm(m2, L2, M_PI / 3);
+  const SimTK::Inertia aboutOrigin = SimTK::Inertia(SimTK::Vec3(0.5, 0.6, Icz)).shiftFromMassCenter(c, M);
+  SimTK::MobilizedBody::Free object(matter.updGround(), SimTK::Transform(),
+                                    SimTK::Body::Rigid(SimTK::MassProperties(M, c, aboutOrigin)), SimTK::Transform());
+  SimTK::Constraint::Weld(arm1, SimTK::Transform(SimTK::Vec3(L1, 0, 0)), object, SimTK::Transform(SimTK::Vec3(L1, 0, 0)));
+  const SimTK::Rotation R60(M_PI / 3, SimTK::ZAxis);
+  SimTK::Constraint::Weld(arm2, SimTK::Transform(SimTK::Vec3(L2, 0, 0)), object,
+                          SimTK::Transform(R60, R60 * SimTK::Vec3(L2, 0, 0)));
+  system.realizeTopology();
+  SimTK::State s = system.getDefaultState();
+  s.updU()[arm1.getFirstUIndex(s)] = omega;
+  s.updU()[arm2.getFirstUIndex(s)] = omega;
+  s.updU()[object.getFirstUIndex(s) + 2] = omega;  // Free: angular velocity about z; its origin stays on the axis
+  system.realize(s, SimTK::Stage::Dynamics);
+  SimTK::Vector udot(s.getNU(), 0.0);
+  udot[arm1.getFirstUIndex(s)] = alpha;
+  udot[arm2.getFirstUIndex(s)] = alpha;
+  udot[object.getFirstUIndex(s) + 2] = alpha;
+  const ConstrainedInverseDynamicsSolver solver(matter, {arm1.getFirstUIndex(s), arm2.getFirstUIndex(s)});
+  const auto sol = solver.solve(s, SimTK::Vector(s.getNU(), 0.0),
+                                SimTK::Vector_<SimTK::SpatialVec>(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0))),
+                                udot);
+  const double total = m1 * L1 * L1 / 3 + m2 * L2 * L2 / 3 + Icz + M * (c[0] * c[0] + c[1] * c[1]);
+  // Tolerance: double-precision KKT solve on moments of O(5) N m.
+  CHECK(sol.tau[0] == Approx(total * alpha / 2).epsilon(1e-10));
+  CHECK(sol.tau[1] == Approx(total * alpha / 2).epsilon(1e-10));
+  CHECK(sol.unactuatedResidual < 1e-10);
+}
