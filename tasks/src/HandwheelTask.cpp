@@ -3,6 +3,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/AxisMotion.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace emusim {
@@ -32,10 +33,12 @@ void HandwheelTask::addToScene(SceneBuilder& scene) const {
   // Wheel frame: z along the axis (a Pin turns about z), x toward the knob at the start.
   const SimTK::Rotation R_GW(SimTK::UnitVec3(p_.axis_G), SimTK::ZAxis, SimTK::Vec3(p_.knobDirection_G), SimTK::XAxis);
   const SimTK::Transform X_GW(R_GW, centre_G);
-  for (int k = 1; k <= 8; ++k) {
-    const double a = p_.angle_rad * k / 8;
+  // The knob's circle, every 5 degrees of the turn at most.
+  const int n = std::max(8, static_cast<int>(std::ceil(std::abs(p_.angle_rad) / (5 * M_PI / 180))));
+  for (int k = 1; k <= n; ++k) {
+    const double a = p_.angle_rad * k / n;
     const SimTK::Vec3 at = centre_G + X_GW.R() * SimTK::Vec3(p_.radius_m * std::cos(a), p_.radius_m * std::sin(a), 0);
-    scene.requireReach(p_.hand, at, "the knob, " + std::to_string(k) + "/8 of the way through the turn,");
+    scene.requireReach(p_.hand, at, "the knob, " + std::to_string(k) + "/" + std::to_string(n) + " of the way through the turn,");
   }
   const SimTK::MassProperties disk(p_.mass_kg, SimTK::Vec3(0),
                                    p_.mass_kg * SimTK::UnitInertia::cylinderAlongZ(p_.radius_m, 0.01));

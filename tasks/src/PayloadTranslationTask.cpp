@@ -31,6 +31,8 @@ void PayloadTranslationTask::addToScene(SceneBuilder& scene) const {
   for (const char* hand : hands) scene.grasp(hand, payload, SimTK::Transform(p_GP0), SceneBuilder::GraspKind::Weld);
   if (scene.condition().lowerBody == LowerBody::Rigid)
     for (const char* c : {"r_shoulder_rotation", "l_shoulder_rotation"}) scene.holdCoordinate(c);
+  // Progress: the displacement along the start-to-end direction (for a curved waypoint path,
+  // its projection on that chord).
   Drive drive;
   drive.name = "payload displacement";
   drive.body = payload.getMobilizedBodyIndex();

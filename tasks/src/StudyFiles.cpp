@@ -21,7 +21,7 @@ const std::vector<ReportedJoint>& reportedJoints() {
 
 std::size_t coordinateIndex(const TaskResult& r, const std::string& coordinate) {
   const auto it = std::find(r.coordinates.begin(), r.coordinates.end(), coordinate);
-  if (it == r.coordinates.end()) throw Error("payload study: the model has no coordinate '" + coordinate + "'");
+  if (it == r.coordinates.end()) throw Error("task result " + r.task + " " + r.condition + ": no coordinate '" + printable(coordinate) + "'");
   return static_cast<std::size_t>(it - r.coordinates.begin());
 }
 
@@ -76,7 +76,7 @@ void writeConditionFiles(const TaskResult& r, const std::string& folder) {
   storage(r, "Coordinates", true, "", r.q_rad, kDegPerRad, "Units are S.I. units (second, meters, Newtons, ...); angles are in degrees.")
       .writeFile(folder + "/coordinates.mot");
   storage(r, "Inverse Dynamics", false, "_moment", r.jointTorque_Nm, 1.0,
-          "Net joint torque (N m): muscles and tissues incl. passive impedance; suit, payload and gravity are loads.")
+          "Net joint torque (N m): muscles and tissues incl. passive impedance; suit, the environment (payload, module, wheel) and gravity are loads.")
       .writeFile(folder + "/inverse_dynamics.sto");
 
   std::string work = "time_s";

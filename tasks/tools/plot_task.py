@@ -76,11 +76,13 @@ def load(out):
     for c in conditions:
         sto = os.path.join(out, c, "inverse_dynamics.sto")
         h, r = read_storage(sto)
-        for n in top:
-            if n + "_moment" not in h:
+        label = {}
+        for n in top:  # a rotational coordinate's moment, or a translational one's force
+            label[n] = next((n + s for s in ("_moment", "_force") if n + s in h), None)
+            if label[n] is None:
                 raise InputError(f"{sto}: missing column {n}_moment")
         t = [row[0] for row in r]
-        torques = {n: [row[h.index(n + "_moment")] for row in r] for n in top}
+        torques = {n: [row[h.index(label[n])] for row in r] for n in top}
         sp = os.path.join(out, c, "stick_points.csv")
         sh, sr = read_csv(sp)
         names = [x[:-4] for x in sh[1:] if x.endswith("_x_m")]

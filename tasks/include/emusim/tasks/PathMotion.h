@@ -23,7 +23,8 @@ public:
   }
 
 private:
-  // q = (quaternion w, x, y, z; translation x, y, z), or its derivatives (w term 0).
+  // q = (quaternion w, x, y, z; translation x, y, z), or its derivatives (w term 0): a Free
+  // mobilizer with quaternions, Simbody's default (not one switched to Euler angles).
   static void fill(int nq, SimTK::Real* q, const SimTK::Vec3& p, double w) {
     for (int i = 0; i < nq; ++i) q[i] = 0;
     q[0] = w;

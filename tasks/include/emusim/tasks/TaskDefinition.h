@@ -5,7 +5,7 @@
 //   module_extraction    (ModuleExtractionTask: a module pulled out along guide rails)
 //   handwheel            (HandwheelTask: a wheel turned by one hand)
 // Every file also names `task_type`, `driven_body` (what the drive moves: payload, module,
-// wheel) and may name `conditions` (default: all four), `locks` and `holds` (coordinates
+// wheel; checked against the type, which fixes it) and may name `conditions` (default: all four), `locks` and `holds` (coordinates
 // locked or held at zero speed in the kinematic phase).
 #include "emusim/tasks/Task.h"
 
