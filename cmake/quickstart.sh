@@ -15,9 +15,11 @@ source "$root/cmake/install_packages.sh"
 emusim_install_missing "${emusim_base_packages[@]}"
 build=${EMUSIM_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
-cmake --build "$build" -j"$(nproc)"
 if [[ "$mode" == run ]]; then
+  # Only what the main job needs: the study program and the libraries under it (no tests).
+  cmake --build "$build" -j"$(nproc)" --target spartan_payload
   "$build/bin/spartan_payload" --output "$root/results/spartan_payload"
 else
+  cmake --build "$build" -j"$(nproc)"
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 fi
