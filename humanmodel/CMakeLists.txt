@@ -23,4 +23,3 @@ emusim_add_library(humanmodel
 target_link_libraries(emusim_humanmodel PRIVATE urdfdom::urdfdom_model ${EMUSIM_TINYXML_LIBRARY})
 target_include_directories(emusim_humanmodel SYSTEM PRIVATE ${EMUSIM_TINYXML_INCLUDE_DIR})
 
-emusim_add_tool(inverse_dynamics SOURCES tools/inverse_dynamics.cpp DEPENDS emusim::humanmodel)

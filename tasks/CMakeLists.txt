@@ -10,6 +10,7 @@ emusim_add_library(tasks
     src/HandwheelTask.cpp
     src/JointWork.cpp
     src/ModelScaling.cpp
+    src/MotionInverseDynamics.cpp
     src/ModuleExtractionTask.cpp
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
@@ -21,6 +22,7 @@ emusim_add_library(tasks
     src/StudyFiles.cpp
     src/StudyReport.cpp
     src/StudyReportMarkdown.cpp
+    src/SuitJointAlongMotion.cpp
     src/TabulatedJointTorques.cpp
     src/TaskBatch.cpp
     src/TaskCondition.cpp
@@ -38,4 +40,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(emusim_tasks PUBLIC Threads::Threads)  # TaskBatch's thread pool
 
 emusim_add_tool(emusim_task SOURCES tools/emusim_task.cpp DEPENDS emusim::tasks)
+emusim_add_tool(inverse_dynamics SOURCES tools/inverse_dynamics.cpp DEPENDS emusim::tasks)
 install(FILES tools/plot_task.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

@@ -43,6 +43,12 @@ ConstrainedInverseDynamicsSolver::Solution ConstrainedInverseDynamicsSolver::sol
     rU[i] = residual[unactuated_[i]];
     for (int j = 0; j < mc; ++j) C(i, j) = Gt(unactuated_[i], j);
   }
+  Solution s;
+  if (mc == 0) {  // a tree: nothing to split, the residual is the answer
+    s.tau.assign(rA.data(), rA.data() + na);
+    s.unactuatedResidual = rU.norm();
+    return s;
+  }
   // min |rA + A l|^2  s.t.  rU + C l = 0   (KKT system, minimum-norm solution).
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(mc + nn, mc + nn);
   K.topLeftCorner(mc, mc) = A.transpose() * A;
@@ -52,7 +58,6 @@ ConstrainedInverseDynamicsSolver::Solution ConstrainedInverseDynamicsSolver::sol
   rhs << -A.transpose() * rA, -rU;
   const Eigen::VectorXd lambda = K.completeOrthogonalDecomposition().solve(rhs).head(mc);
   const Eigen::VectorXd tau = rA + A * lambda;
-  Solution s;
   s.tau.assign(tau.data(), tau.data() + na);
   s.lambda.assign(lambda.data(), lambda.data() + mc);
   s.unactuatedResidual = nn > 0 ? (rU + C * lambda).norm() : 0.0;

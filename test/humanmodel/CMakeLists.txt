@@ -26,7 +26,7 @@ set(_hm_data ${CMAKE_CURRENT_SOURCE_DIR}/../data/humanmodel)
 set(_hm_models ${PROJECT_SOURCE_DIR}/models/astronaut)
 add_test(NAME "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees"
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:inverse_dynamics> -DMODE=good
-    -DURDF=${_hm_data}/two_link_arm.urdf -DKINEMATICS=${_hm_data}/two_link_arm_motion_deg.mot
+    -DURDF=${_hm_data}/two_link_arm.urdf -DFEET=right -DKINEMATICS=${_hm_data}/two_link_arm_motion_deg.mot
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tool_good.sto -DEXPECT_COLUMNS=time,shoulder_moment,elbow_moment
     -DEXPECT_ROWS=101 -DGRAVITY=0,-9.81,0
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_inverse_dynamics_tool.cmake)
@@ -34,21 +34,21 @@ add_test(NAME "humanmodel: inverse_dynamics tool runs the suited astronaut"
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:inverse_dynamics> -DMODE=good
     -DURDF=${_hm_models}/astronaut.urdf -DKINEMATICS=${_hm_data}/astronaut_motion.mot
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tool_astronaut.sto -DEXPECT_ROWS=21
-    -DEXPECT_COLUMNS=time,r_ankle_rotation_moment -DSUIT=ON
+    -DEXPECT_COLUMNS=time,r_ankle_rotation_moment,r_elbow_flexion_suit_moment -DSUIT=ON -DFEET=right
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_inverse_dynamics_tool.cmake)
 add_test(NAME "humanmodel: inverse_dynamics tool rejects a kinematics file without a coordinate"
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:inverse_dynamics> -DMODE=bad
-    -DURDF=${_hm_data}/two_link_arm.urdf -DKINEMATICS=${_hm_data}/bad_motion_missing_column.csv
+    -DURDF=${_hm_data}/two_link_arm.urdf -DFEET=right -DKINEMATICS=${_hm_data}/bad_motion_missing_column.csv
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tool_bad.sto "-DEXPECT_ERROR=no column for coordinate 'elbow'"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_inverse_dynamics_tool.cmake)
 add_test(NAME "humanmodel: inverse_dynamics tool rejects a bad URDF"
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:inverse_dynamics> -DMODE=bad
-    -DURDF=${_hm_data}/bad_inertia.urdf -DKINEMATICS=${_hm_data}/two_link_arm_motion.csv
+    -DURDF=${_hm_data}/bad_inertia.urdf -DFEET=right -DKINEMATICS=${_hm_data}/two_link_arm_motion.csv
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tool_bad_urdf.sto "-DEXPECT_ERROR=triangle inequality"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_inverse_dynamics_tool.cmake)
 add_test(NAME "humanmodel: inverse_dynamics tool rejects a malformed --gravity"
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:inverse_dynamics> -DMODE=bad
-    -DURDF=${_hm_data}/two_link_arm.urdf -DKINEMATICS=${_hm_data}/two_link_arm_motion.csv
+    -DURDF=${_hm_data}/two_link_arm.urdf -DFEET=right -DKINEMATICS=${_hm_data}/two_link_arm_motion.csv
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tool_bad_g.sto -DEXPECT_ERROR=--gravity -DGRAVITY=0,x
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_inverse_dynamics_tool.cmake)
 

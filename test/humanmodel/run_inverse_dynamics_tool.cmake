@@ -3,7 +3,7 @@
 #              a prefix or subset) and it has EXPECT_ROWS data rows.
 #   MODE=bad:  exit non-zero, stderr is exactly one line starting "error:" and containing
 #              EXPECT_ERROR, and OUTPUT was not created.
-#   GRAVITY (optional) is passed as --gravity, SUIT=ON as --suit.
+#   GRAVITY (optional) is passed as --gravity, SUIT=ON as --suit, FEET as --feet.
 file(REMOVE ${OUTPUT})
 set(extra)
 if(DEFINED GRAVITY)
@@ -11,6 +11,9 @@ if(DEFINED GRAVITY)
 endif()
 if(SUIT)
   list(APPEND extra --suit)
+endif()
+if(DEFINED FEET)
+  list(APPEND extra --feet ${FEET})
 endif()
 execute_process(COMMAND ${TOOL} --urdf ${URDF} --kinematics ${KINEMATICS} --output ${OUTPUT} ${extra}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

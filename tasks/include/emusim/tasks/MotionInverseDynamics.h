@@ -1,0 +1,53 @@
+#pragma once
+// Inverse dynamics of a recorded motion of the astronaut (or any HumanModel), with the suit's
+// joint torques as loads: what the muscles must supply, and what of it the suit costs.
+//
+// Every coordinate is actuated. The model's enabled constraints carry load: with the pelvis
+// weld of loop_closures.xml both feet stand in the foot restraint, and the load is split by the
+// rule of the tasks' closed-loop inverse dynamics (ConstrainedInverseDynamicsSolver: the split
+// that minimises the sum of squared joint torques). Without it the URDF tree alone carries the
+// load: everything above the pelvis stands on the right leg.
+//
+// Loads: gravity (the model's), each suit joint's torque along the recorded angle
+// (traceSuitJoint: hysteresis from the initial branch at the first frame, damping on the
+// recorded speed), and optionally the passive joint impedance (then the moments are what is
+// left for the muscles).
+#include "emusim/humanmodel/HumanModel.h"
+#include "emusim/humanmodel/KinematicsTable.h"
+#include "emusim/suitmodel/SuitJoint.h"
+#include "emusim/tasks/SuitJointAlongMotion.h"
+
+#include <vector>
+
+namespace emusim {
+
+struct MotionInverseDynamicsResult {
+  // [frame][coordinate] net generalized force, N m (rotational) or N, model coordinate order.
+  std::vector<std::vector<double>> moment;
+  std::vector<int> suitCoordinate;      // per suit joint: its index in the model's coordinates
+  std::vector<SuitJointSeries> suit;    // per suit joint, in the order given
+  double maxLoopClosureError = 0;       // largest constraint position error of the recorded motion (m or rad)
+  double maxUnbalanced = 0;             // largest generalized force the split left unbalanced (0 when all are actuated)
+};
+
+class MotionInverseDynamics {
+public:
+  // Throws emusim::Error listing every suit joint whose coordinate the model lacks (or that is
+  // not a scalar coordinate), or when passive torques are asked of a model without them.
+  MotionInverseDynamics(const HumanModel& model, std::vector<SuitJoint> suitJoints, bool includePassive);
+
+  // trajectory from KinematicsTable::toCoordinates on this model.
+  MotionInverseDynamicsResult solve(const CoordinateTrajectory& trajectory) const;
+
+  const std::vector<SuitJoint>& suitJoints() const { return suitJoints_; }
+
+private:
+  std::vector<SuitJointSeries> traceSuit(const CoordinateTrajectory& trajectory) const;
+
+  const HumanModel& model_;
+  std::vector<SuitJoint> suitJoints_;
+  std::vector<int> suitCoordinate_;
+  bool includePassive_;
+};
+
+}  // namespace emusim

@@ -1,0 +1,93 @@
+#include "emusim/tasks/MotionInverseDynamics.h"
+
+#include "emusim/foundation/Error.h"
+#include "emusim/tasks/ConstrainedInverseDynamicsSolver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace emusim {
+
+MotionInverseDynamics::MotionInverseDynamics(const HumanModel& model, std::vector<SuitJoint> suitJoints,
+                                             bool includePassive)
+    : model_(model), suitJoints_(std::move(suitJoints)), includePassive_(includePassive) {
+  for (const HumanModel::Coordinate& c : model.getCoordinates())
+    if (!c.hasScalarQ)
+      throw Error("inverse dynamics from coordinate values needs one q per coordinate; joint '" + c.joint +
+                  "' is floating (quaternion)");
+  if (includePassive && !model.hasPassiveJoints())
+    throw Error("inverse dynamics: passive joint torques requested but the model has none");
+  std::string missing;
+  for (const SuitJoint& j : suitJoints_) {
+    const int i = model.findCoordinateIndex(j.coordinate);
+    if (i < 0) missing += (missing.empty() ? "'" : ", '") + j.coordinate + "' (suit joint " + j.name + ")";
+    suitCoordinate_.push_back(i);
+  }
+  if (!missing.empty())
+    throw Error(model.getDescription().sourceName() + " has no coordinate " + missing + " that the suit acts on");
+}
+
+std::vector<SuitJointSeries> MotionInverseDynamics::traceSuit(const CoordinateTrajectory& t) const {
+  std::vector<SuitJointSeries> series;
+  const int frames = static_cast<int>(t.time_s.size());
+  for (std::size_t j = 0; j < suitJoints_.size(); ++j) {
+    std::vector<double> q(frames), qdot(frames);
+    for (int f = 0; f < frames; ++f) {
+      q[f] = t.q(f, suitCoordinate_[j]);
+      qdot[f] = t.qdot(f, suitCoordinate_[j]);
+    }
+    series.push_back(traceSuitJoint(suitJoints_[j], t.time_s, q, qdot));
+  }
+  return series;
+}
+
+MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTrajectory& t) const {
+  const auto& coords = model_.getCoordinates();
+  const int n = model_.getNumCoordinates();
+  if (t.q.ncol() != n || t.qdot.ncol() != n || t.qddot.ncol() != n ||
+      t.q.nrow() != static_cast<int>(t.time_s.size()))
+    throw Error("inverse dynamics: the trajectory does not match the model's " + std::to_string(n) + " coordinates");
+  MotionInverseDynamicsResult r;
+  r.suitCoordinate = suitCoordinate_;
+  r.suit = traceSuit(t);
+
+  const SimTK::MultibodySystem& system = model_.getSystem();
+  const SimTK::SimbodyMatterSubsystem& matter = model_.getMatter();
+  SimTK::State s = model_.getDefaultState();
+  system.realize(s, SimTK::Stage::Instance);
+  std::vector<SimTK::UIndex> actuated;
+  for (const HumanModel::Coordinate& c : coords) actuated.push_back(c.u);
+  const ConstrainedInverseDynamicsSolver solver(matter, actuated);
+  const bool gravity = model_.getGravity_G().normSqr() > 0;
+  const auto& laws = model_.getPassiveJointLaws();
+  const auto& lawCoords = model_.getPassiveCoordinateIndices();
+  const SimTK::Vector_<SimTK::SpatialVec> noBodyForces(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobility(s.getNU()), udot(s.getNU());
+  for (int f = 0; f < static_cast<int>(t.time_s.size()); ++f) {
+    s.setTime(t.time_s[f]);
+    for (int c = 0; c < n; ++c) {
+      s.updQ()[coords[c].q] = t.q(f, c);
+      s.updU()[coords[c].u] = t.qdot(f, c);
+      udot[coords[c].u] = t.qddot(f, c);
+    }
+    system.realize(s, SimTK::Stage::Velocity);
+    for (SimTK::ConstraintIndex cx : model_.getLoopClosureConstraints()) {
+      const SimTK::Vector err = matter.getConstraint(cx).getPositionErrorsAsVector(s);
+      for (int e = 0; e < err.size(); ++e) r.maxLoopClosureError = std::max(r.maxLoopClosureError, std::abs(err[e]));
+    }
+    mobility.setToZero();
+    if (includePassive_)
+      for (std::size_t k = 0; k < laws.size(); ++k) {
+        const int c = lawCoords[k];
+        mobility[coords[c].u] += laws[k].torque_Nm(t.q(f, c), t.qdot(f, c));
+      }
+    for (std::size_t j = 0; j < r.suit.size(); ++j) mobility[coords[suitCoordinate_[j]].u] -= r.suit[j].moment_Nm[f];
+    const ConstrainedInverseDynamicsSolver::Solution sol =
+        solver.solve(s, mobility, gravity ? model_.getGravity().getBodyForces(s) : noBodyForces, udot);
+    r.maxUnbalanced = std::max(r.maxUnbalanced, sol.unactuatedResidual);
+    r.moment.push_back(sol.tau);
+  }
+  return r;
+}
+
+}  // namespace emusim

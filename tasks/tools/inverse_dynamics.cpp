@@ -1,0 +1,246 @@
+// inverse_dynamics: the net generalized force at every coordinate of a URDF model for each frame
+// of a recorded motion, and with --suit what the EMU costs in it: the suit's moment, power and
+// work per suit joint, and per coordinate the joint work suited, unsuited and their difference.
+// See kUsage, and the README's "Suit cost of a recorded motion".
+// Bad input: one "error: ..." line on stderr, exit status 1 (2 for usage errors), and no output
+// file is written.
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/StorageTable.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/humanmodel/HumanModel.h"
+#include "emusim/humanmodel/KinematicsTable.h"
+#include "emusim/suitmodel/SuitDefinition.h"
+#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/MotionInverseDynamics.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace {
+
+using emusim::UsageError;
+
+const char* kUsage =
+    "usage: inverse_dynamics --urdf FILE --kinematics FILE --output FILE.sto [options]\n"
+    "  --feet both|right     both (default): both feet in the foot restraint; the pelvis weld of\n"
+    "                        loop_closures.xml beside the URDF (or --loop-closures FILE) closes the\n"
+    "                        legs' loop, the load split minimises the sum of squared joint torques.\n"
+    "                        right: the URDF tree alone; everything above the pelvis stands on the right leg\n"
+    "  --loop-closures FILE  the loop closures for --feet both\n"
+    "  --suit                the EMU: its mass (emu_mass_properties.xml beside the URDF, or --suit-mass)\n"
+    "                        and its joint torques (models/emu/suit.csv, or --suit-joints); adds per suit\n"
+    "                        joint <coordinate>_suit_moment (N m), _suit_power (W), _suit_work (J) and\n"
+    "                        writes the work summary\n"
+    "  --suit-mass FILE      EMU mass properties XML (implies --suit)\n"
+    "  --suit-joints FILE    suit joint file (suit.csv format; implies --suit)\n"
+    "  --summary FILE        with --suit: the work summary CSV (default: OUTPUT with .sto -> _suit_cost.csv)\n"
+    "  --passive             passive joint impedance (passive_joints.xml beside the URDF) as a load: the\n"
+    "                        moments are then what is left for the muscles\n"
+    "  --gravity GX,GY,GZ    uniform gravity in the foot-restraint frame, m/s^2 (default 0,0,0: orbit)\n"
+    "Kinematics: CSV (rad, m) or OpenSim .mot/.sto; missing speeds and accelerations from a quintic GCV\n"
+    "smoothing spline. Every coordinate needs a column.\n";
+
+struct Arguments {
+  std::string urdf, kinematics, output, loopClosures, suitMass, suitJoints, summary;
+  std::string feet = "both";
+  bool suit = false, passive = false;
+  SimTK::Vec3 gravity{0, 0, 0};
+  std::string gravityText = "0,0,0";
+};
+
+SimTK::Vec3 parseGravity(const std::string& text) {
+  const UsageError bad{"--gravity expects three comma-separated numbers (m/s^2), got '" + text + "'"};
+  if (text.empty() || text.back() == ',') throw bad;  // getline would drop an empty last item
+  std::stringstream ss(text);
+  SimTK::Vec3 g;
+  int i = 0;
+  for (std::string part; std::getline(ss, part, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    if (i >= 3 || part.empty() || *end != '\0' || !std::isfinite(v)) throw bad;
+    g[i++] = v;
+  }
+  if (i != 3) throw bad;
+  return g;
+}
+
+Arguments parseArguments(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string opt = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError{opt + " needs a value"};
+      return argv[++i];
+    };
+    if (opt == "--urdf") a.urdf = value();
+    else if (opt == "--kinematics") a.kinematics = value();
+    else if (opt == "--output") a.output = value();
+    else if (opt == "--feet") a.feet = value();
+    else if (opt == "--loop-closures") a.loopClosures = value();
+    else if (opt == "--suit") a.suit = true;
+    else if (opt == "--suit-mass") { a.suitMass = value(); a.suit = true; }
+    else if (opt == "--suit-joints") { a.suitJoints = value(); a.suit = true; }
+    else if (opt == "--summary") a.summary = value();
+    else if (opt == "--passive") a.passive = true;
+    else if (opt == "--gravity") { a.gravityText = value(); a.gravity = parseGravity(a.gravityText); }
+    else if (opt == "--help" || opt == "-h") { std::cout << kUsage; std::exit(0); }
+    else throw UsageError{"unknown option '" + opt + "'"};
+  }
+  if (a.urdf.empty() || a.kinematics.empty() || a.output.empty())
+    throw UsageError{"--urdf, --kinematics and --output are required"};
+  if (a.feet != "both" && a.feet != "right") throw UsageError{"--feet expects both or right, got '" + a.feet + "'"};
+  if (a.feet == "right" && !a.loopClosures.empty()) throw UsageError{"--loop-closures needs --feet both"};
+  if (!a.summary.empty() && !a.suit) throw UsageError{"--summary needs --suit (it compares suited and unsuited)"};
+  if (a.suit && a.summary.empty()) {
+    const std::string stem = a.output.size() > 4 && a.output.compare(a.output.size() - 4, 4, ".sto") == 0
+                                 ? a.output.substr(0, a.output.size() - 4) : a.output;
+    a.summary = stem + "_suit_cost.csv";
+  }
+  return a;
+}
+
+std::string besideUrdf(const Arguments& a, const std::string& file) {
+  const auto slash = a.urdf.find_last_of('/');
+  return (slash == std::string::npos ? std::string(".") : a.urdf.substr(0, slash)) + "/" + file;
+}
+
+std::unique_ptr<emusim::HumanModel> buildModel(const Arguments& a, const emusim::UrdfDescription& urdf, bool suited) {
+  emusim::HumanModelOptions o;
+  o.gravity_G = a.gravity;
+  if (a.feet == "both") {
+    const std::string file = a.loopClosures.empty() ? besideUrdf(a, "loop_closures.xml") : a.loopClosures;
+    if (!std::ifstream(file))
+      throw emusim::Error("--feet both (the default) needs the loop closures that join the legs, and " + file +
+                          " cannot be read; give --loop-closures FILE, or --feet right for the URDF tree alone");
+    o.loopClosures = emusim::LoopClosure::readFile(file);
+  }
+  if (suited) o.suit = emusim::EmuMassProperties::readFile(a.suitMass.empty() ? besideUrdf(a, "emu_mass_properties.xml") : a.suitMass);
+  if (a.passive) o.passiveJoints = emusim::PassiveJointLaw::readFile(besideUrdf(a, "passive_joints.xml"));
+  return std::make_unique<emusim::HumanModel>(urdf, o);
+}
+
+// A motion that breaks the loop closure is not a motion of this model with both feet in the
+// restraint: its torques would be meaningless. 1 mm (or 1 mrad) is far above what a simulation
+// records (1e-9) and below a real mismatch of segment lengths.
+constexpr double kLoopClosureTolerance = 1e-3;
+
+emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusim::HumanModel& model,
+                                                 std::vector<emusim::SuitJoint> suitJoints,
+                                                 const emusim::CoordinateTrajectory& traj) {
+  const emusim::MotionInverseDynamics id(model, std::move(suitJoints), a.passive);
+  emusim::MotionInverseDynamicsResult r = id.solve(traj);
+  if (r.maxLoopClosureError > kLoopClosureTolerance)
+    throw emusim::Error(a.kinematics + ": the motion does not keep both feet in the foot restraint: the loop closure is off by " +
+                        emusim::formatFullPrecision(r.maxLoopClosureError) + " (m or rad; tolerance 1e-3); use --feet right " +
+                        "if only the right foot is fixed");
+  for (std::size_t f = 0; f < r.moment.size(); ++f)
+    for (std::size_t c = 0; c < r.moment[f].size(); ++c)
+      emusim::checkResultFinite(r.moment[f][c], "generalized force at coordinate '" + model.getCoordinates()[c].name +
+                                                    "', time " + emusim::formatFullPrecision(traj.time_s[f]) + " s");
+  return r;
+}
+
+emusim::StorageTable momentTable(const Arguments& a, const emusim::HumanModel& model, const emusim::CoordinateTrajectory& traj,
+                                 const emusim::MotionInverseDynamicsResult& r) {
+  emusim::StorageTable out;
+  out.name = "Inverse Dynamics";
+  out.inDegrees = false;
+  out.description = {
+      "Generalized forces from emusim inverse_dynamics: N m for rotational (_moment), N for translational (_force) coordinates.",
+      "urdf=" + a.urdf, "kinematics=" + a.kinematics, "gravity_m_per_s2=" + a.gravityText,
+      "feet=" + a.feet + (a.feet == "both" ? " (loop closures share the load; minimum sum of squared joint torques)" : " (URDF tree)"),
+      std::string("suit=") + (a.suit ? "mass and joint torques" : "none") + " passive=" + (a.passive ? "load" : "none"),
+      "speeds_from_spline=" + std::to_string(traj.speedsFromSpline) + " accelerations_from_spline=" +
+          std::to_string(traj.accelerationsFromSpline) + " (quintic GCV smoothing spline, SimTK::SplineFitter)"};
+  if (a.suit)
+    out.description.push_back("<coordinate>_suit_moment: sign*(f + c*thetadot), the moment the suit costs the joint (N m); "
+                              "_suit_power: power into the suit (W); _suit_work: its integral since the first frame (J)");
+  const auto& coords = model.getCoordinates();
+  out.labels.push_back("time");
+  for (const auto& c : coords) out.labels.push_back(c.name + (c.rotational ? "_moment" : "_force"));
+  for (int c : r.suitCoordinate)
+    for (const char* tail : {"_suit_moment", "_suit_power", "_suit_work"}) out.labels.push_back(coords[c].name + tail);
+  for (std::size_t f = 0; f < traj.time_s.size(); ++f) {
+    std::vector<double> row{traj.time_s[f]};
+    row.insert(row.end(), r.moment[f].begin(), r.moment[f].end());
+    for (const emusim::SuitJointSeries& s : r.suit) {
+      row.push_back(s.moment_Nm[f]);
+      row.push_back(s.power_W[f]);
+      row.push_back(s.work_J[f]);
+    }
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+emusim::JointWork workOf(const emusim::CoordinateTrajectory& traj, const emusim::MotionInverseDynamicsResult& r, int c) {
+  std::vector<double> tau, speed;
+  for (std::size_t f = 0; f < traj.time_s.size(); ++f) {
+    tau.push_back(r.moment[f][c]);
+    speed.push_back(traj.qdot(static_cast<int>(f), c));
+  }
+  return emusim::calcJointWork(traj.time_s, tau, speed);
+}
+
+// Per coordinate: the work of the net moments without and with the suit, and the difference.
+std::string summaryCsv(const emusim::HumanModel& model, const emusim::CoordinateTrajectory& traj,
+                       const emusim::MotionInverseDynamicsResult& unsuited, const emusim::MotionInverseDynamicsResult& suited) {
+  using emusim::formatFullPrecision;
+  std::string s =
+      "# What the suit costs for this motion, per coordinate. work: integral |tau*qdot| dt (thesis eq. 4.2), "
+      "net_work: integral tau*qdot dt; tau the net moment (N m) without the suit (no EMU mass, no suit torques) and "
+      "with it; suit_cost = suited - unsuited. suit_work: the work done on the suit joint on this coordinate (J).\n"
+      "coordinate,work_unsuited_J,work_suited_J,suit_cost_J,net_work_unsuited_J,net_work_suited_J,net_suit_cost_J,suit_work_J\n";
+  double total[6] = {0, 0, 0, 0, 0, 0}, totalSuit = 0;
+  for (int c = 0; c < model.getNumCoordinates(); ++c) {
+    const emusim::JointWork wu = workOf(traj, unsuited, c), ws = workOf(traj, suited, c);
+    const double v[6] = {wu.work_J, ws.work_J, ws.work_J - wu.work_J, wu.signedWork_J, ws.signedWork_J, ws.signedWork_J - wu.signedWork_J};
+    s += model.getCoordinates()[c].name;
+    for (int k = 0; k < 6; ++k) {
+      s += "," + formatFullPrecision(v[k]);
+      total[k] += v[k];
+    }
+    s += ",";
+    for (std::size_t j = 0; j < suited.suit.size(); ++j)
+      if (suited.suitCoordinate[j] == c) {
+        s += formatFullPrecision(suited.suit[j].work_J.back());
+        totalSuit += suited.suit[j].work_J.back();
+      }
+    s += "\n";
+  }
+  s += "total";
+  for (double v : total) s += "," + formatFullPrecision(v);
+  return s + "," + formatFullPrecision(totalSuit) + "\n";
+}
+
+int run(int argc, char** argv) {
+  const Arguments a = parseArguments(argc, argv);
+  const emusim::UrdfDescription urdf = emusim::UrdfDescription::readFile(a.urdf);
+  const std::unique_ptr<emusim::HumanModel> model = buildModel(a, urdf, a.suit);
+  const emusim::KinematicsTable table = emusim::KinematicsTable::readFile(a.kinematics);
+  const emusim::CoordinateTrajectory traj = table.toCoordinates(*model);
+  std::vector<emusim::SuitJoint> suitJoints;
+  if (a.suit)
+    suitJoints = emusim::SuitDefinition::readFile(a.suitJoints.empty() ? emusim::modelFile("emu/suit.csv") : a.suitJoints).joints();
+  const emusim::MotionInverseDynamicsResult result = solveChecked(a, *model, suitJoints, traj);
+  std::string summary;
+  if (a.suit) {
+    const std::unique_ptr<emusim::HumanModel> unsuitedModel = buildModel(a, urdf, false);
+    summary = summaryCsv(*model, traj, solveChecked(a, *unsuitedModel, {}, traj), result);
+  }
+  momentTable(a, *model, traj, result).writeFile(a.output);
+  if (a.suit) emusim::writeFileAtomically(a.summary, summary);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }
