@@ -37,3 +37,12 @@ if(TARGET spartan_payload)
   add_test(NAME examples.spartan_payload_same_numbers_as_before_the_framework
     COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden' && '$<TARGET_FILE:spartan_payload>' --output '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden' --no-figures > /dev/null && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/compare_csv.py' '${PROJECT_SOURCE_DIR}/test/data/spartan_golden/summary_1da23ec.csv' '${CMAKE_CURRENT_BINARY_DIR}/spartan_golden/summary.csv' 1e-9")
 endif()
+
+# inverse_dynamics --suit on the Spartan task's own recorded motion: the suit moments equal the
+# task's suit torques; bad input is rejected.
+if(TARGET emusim_task AND TARGET inverse_dynamics)
+  add_test(NAME examples.inverse_dynamics_suit_cost_of_a_task_motion
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inverse_dynamics_suit_test.sh $<TARGET_FILE:emusim_task>
+            $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/inverse_dynamics_suit)
+endif()
