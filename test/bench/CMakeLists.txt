@@ -10,3 +10,12 @@ if(TARGET emusim::tasks)
   target_link_libraries(astronaut_simulation_benchmark PRIVATE emusim::tasks benchmark::benchmark)
   emusim_set_warnings(astronaut_simulation_benchmark)
 endif()
+
+# The inverse-dynamics benchmark (cmake/benchmark_inverse_dynamics.sh): its input generator, and
+# the DART comparator where DART is installed.
+if(TARGET emusim::humanmodel)
+  add_executable(generate_kinematics generate_kinematics.cpp)
+  target_link_libraries(generate_kinematics PRIVATE emusim::humanmodel)
+  emusim_set_warnings(generate_kinematics)
+endif()
+add_subdirectory(dart_inverse_dynamics)
