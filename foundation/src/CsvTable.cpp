@@ -1,16 +1,17 @@
 #include "emusim/foundation/CsvTable.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "ReadWholeFile.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <set>
-#include <sstream>
 
 namespace emusim {
 namespace {
+
+bool isTrimmed(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -19,97 +20,125 @@ std::string trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-// Fields separated by commas; a field in double quotes may contain commas, and "" inside it is
-// a literal quote (RFC 4180). Returns false for an unterminated quote. Linear in the line's
-// length: whether the field so far is blank is tracked, never recomputed.
-bool splitFields(const std::string& line, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string field;
+// Fields separated by commas, appended to `cells` with each one's start in `starts`; a field in
+// double quotes may contain commas, and "" inside it is a literal quote (RFC 4180); an unquoted
+// field is trimmed. Returns the number of fields, or -1 for an unterminated quote. Linear in
+// the line's length: whether the field so far is blank is tracked, never recomputed.
+long splitFields(const char* line, const char* end, std::string& cells, std::vector<std::size_t>& starts) {
+  long count = 1;
   bool quoted = false, wasQuoted = false, blank = true;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
+  starts.push_back(cells.size());
+  auto endField = [&] {
+    if (!wasQuoted)  // leading blanks were never appended
+      while (cells.size() > starts.back() && isTrimmed(cells.back())) cells.pop_back();
+  };
+  for (const char* p = line; p != end; ++p) {
+    const char ch = *p;
     if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
+      if (ch == '"' && p + 1 != end && p[1] == '"') {
+        cells += '"';
+        ++p;
       } else if (ch == '"') {
         quoted = false;
       } else {
-        field += ch;
+        cells += ch;
       }
     } else if (ch == '"' && blank) {
       quoted = wasQuoted = true;
       blank = false;
-      field.clear();
     } else if (ch == ',') {
-      fields.push_back(wasQuoted ? field : trim(field));
-      field.clear();
+      endField();
+      starts.push_back(cells.size());
+      ++count;
       wasQuoted = false;
       blank = true;
-    } else {
-      field += ch;
-      if (ch != ' ' && ch != '\t' && ch != '\r') blank = false;
+    } else if (!(blank && isTrimmed(ch))) {
+      cells += ch;
+      blank = false;
     }
   }
-  if (quoted) return false;
-  fields.push_back(wasQuoted ? field : trim(field));
-  return true;
+  if (quoted) return -1;
+  endField();
+  return count;
+}
+
+// The header's names: every one given, none twice (found in n log n, not n^2).
+std::vector<std::string> headerNames(const char* line, const char* end, std::size_t lineNo,
+                                     const std::string& sourceName) {
+  std::string cells;
+  std::vector<std::size_t> starts;
+  if (splitFields(line, end, cells, starts) < 0)
+    throw Error(sourceName + ":" + std::to_string(lineNo) + ": unterminated quoted field");
+  starts.push_back(cells.size());
+  std::vector<std::string> fields;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
+    fields.push_back(cells.substr(starts[i], starts[i + 1] - starts[i]));
+    if (fields.back().empty())
+      throw Error(sourceName + ":" + std::to_string(lineNo) + ": header column " + std::to_string(i + 1) +
+                  " has no name");
+    if (!names.insert(fields.back()).second)
+      throw Error(sourceName + ":" + std::to_string(lineNo) + ": duplicate column '" + printable(fields.back()) + "'");
+  }
+  return fields;
 }
 
 }  // namespace
 
 CsvTable CsvTable::readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": read error");
-  return parse(text.str(), path);
+  std::string text;
+  if (!detail::readWholeFile(path, text)) throw Error(path + ": cannot open file for reading");
+  return parse(text, path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName) {
   CsvTable table;
   table.sourceName_ = sourceName;
   // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
-  std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
-  std::string raw;
-  std::size_t lineNo = 0;
-  while (std::getline(in, raw)) {
-    ++lineNo;
-    const std::string line = trim(raw);
-    if (line.empty()) continue;
+  const char* p = text.data() + (text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0);
+  const char* const textEnd = text.data() + text.size();
+  table.cells_.reserve(text.size());
+  for (std::size_t lineNo = 1; p != textEnd; ++lineNo) {
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(textEnd - p));
+    const char* b = p;
+    const char* e = nl ? static_cast<const char*>(nl) : textEnd;
+    p = nl ? e + 1 : textEnd;
+    while (b != e && isTrimmed(*b)) ++b;
+    while (e != b && isTrimmed(e[-1])) --e;
+    if (b == e) continue;
     // '#' lines are provenance comments only before the header: after it, a line starting
     // with '#' is a data row (and is rejected if it does not fit), never silently dropped.
-    if (line[0] == '#' && table.header_.empty()) {
-      table.comments_.push_back(trim(line.substr(1)));
+    if (*b == '#' && table.header_.empty()) {
+      table.comments_.push_back(trim(std::string(b + 1, e)));
       continue;
     }
-    std::vector<std::string> fields;
-    if (!splitFields(line, fields))
-      throw Error(sourceName + ":" + std::to_string(lineNo) + ": unterminated quoted field");
     if (table.header_.empty()) {
-      std::set<std::string> names;  // duplicates found in n log n, not n^2
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (fields[i].empty())
-          throw Error(sourceName + ":" + std::to_string(lineNo) + ": header column " +
-                      std::to_string(i + 1) + " has no name");
-        if (!names.insert(fields[i]).second)
-          throw Error(sourceName + ":" + std::to_string(lineNo) + ": duplicate column '" +
-                      printable(fields[i]) + "'");
-      }
-      table.header_ = fields;
+      table.header_ = headerNames(b, e, lineNo, sourceName);
       continue;
     }
-    if (fields.size() != table.header_.size())
-      throw Error(sourceName + ":" + std::to_string(lineNo) + ": expected " +
-                  std::to_string(table.header_.size()) + " fields (as in the header), found " +
-                  std::to_string(fields.size()));
-    table.rows_.push_back(std::move(fields));
+    const long fields = splitFields(b, e, table.cells_, table.cellStart_);
+    if (fields < 0) throw Error(sourceName + ":" + std::to_string(lineNo) + ": unterminated quoted field");
+    if (static_cast<std::size_t>(fields) != table.header_.size())
+      throw Error(sourceName + ":" + std::to_string(lineNo) + ": expected " + std::to_string(table.header_.size()) +
+                  " fields (as in the header), found " + std::to_string(fields));
     table.lines_.push_back(lineNo);
   }
+  table.cellStart_.push_back(table.cells_.size());
   if (table.header_.empty()) throw Error(sourceName + ": no header line (file is empty?)");
-  if (table.rows_.empty()) throw Error(sourceName + ": header but no data rows");
+  if (table.lines_.empty()) throw Error(sourceName + ": header but no data rows");
   return table;
+}
+
+const char* CsvTable::cell(std::size_t row, std::size_t col, std::size_t& length) const {
+  const std::size_t k = row * header_.size() + col;
+  length = cellStart_[k + 1] - cellStart_[k];
+  return cells_.data() + cellStart_[k];
+}
+
+std::string CsvTable::text(std::size_t row, std::size_t col) const {
+  std::size_t length = 0;
+  const char* f = cell(row, col, length);
+  return std::string(f, length);
 }
 
 bool CsvTable::hasColumn(const std::string& name) const {
@@ -127,29 +156,30 @@ std::size_t CsvTable::columnIndex(const std::string& name) const {
 }
 
 double CsvTable::value(std::size_t row, std::size_t col) const {
-  const std::string& f = rows_[row][col];
-  const std::string where = sourceName_ + ":" + std::to_string(lines_[row]) + ": column '" + printable(header_[col]) + "': ";
-  char* end = nullptr;
-  errno = 0;
-  const double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
-  if (f.empty() || end != f.c_str() + f.size()) throw Error(where + "'" + printable(f) + "' is not a number");
-  // ERANGE with a finite result is an underflow (e.g. 1e-320): the nearest double, kept.
-  if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
-    throw Error(where + "value '" + printable(f) + "' is not finite");
-  return v;
+  std::size_t length = 0;
+  const char* f = cell(row, col, length);
+  const char* stop = f;
+  // An underflow (e.g. 1e-320) is the nearest double, kept; an overflow is infinite.
+  const double v = length ? parseNumber(f, f + length, &stop) : 0.0;
+  if (length && stop == f + length && std::isfinite(v)) return v;
+  // The message is built only for the field that fails.
+  const std::string where =
+      sourceName_ + ":" + std::to_string(lines_[row]) + ": column '" + printable(header_[col]) + "': ";
+  if (!length || stop != f + length) throw Error(where + "'" + printable(text(row, col)) + "' is not a number");
+  throw Error(where + "value '" + printable(text(row, col)) + "' is not finite");
 }
 
 std::vector<double> CsvTable::column(const std::string& name) const {
   const std::size_t c = columnIndex(name);
-  std::vector<double> out(rows_.size());
-  for (std::size_t r = 0; r < rows_.size(); ++r) out[r] = value(r, c);
+  std::vector<double> out(rowCount());
+  for (std::size_t r = 0; r < out.size(); ++r) out[r] = value(r, c);
   return out;
 }
 
 std::vector<std::string> CsvTable::textColumn(const std::string& name) const {
   const std::size_t c = columnIndex(name);
-  std::vector<std::string> out(rows_.size());
-  for (std::size_t r = 0; r < rows_.size(); ++r) out[r] = rows_[r][c];
+  std::vector<std::string> out(rowCount());
+  for (std::size_t r = 0; r < out.size(); ++r) out[r] = text(r, c);
   return out;
 }
 

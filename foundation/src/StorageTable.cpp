@@ -3,12 +3,13 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/NumberFormat.h"
+#include "ReadWholeFile.h"
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <sstream>
 
 namespace emusim {
@@ -79,18 +80,32 @@ std::string headerText(const std::string& text) {
   return out;
 }
 
-// The text being parsed, line by line. A failed read at the end leaves `line` as it was, as
-// std::getline does.
+// The text being parsed, line by line, without copying it: a line is the range
+// [lineBegin, lineEnd) of the text, without its '\n'. A failed read at the end leaves the range
+// on the line last read, as std::getline leaves its string.
 struct LineReader {
-  std::istringstream in;
-  std::string line;        // the line last read
-  std::size_t lineNo = 0;  // its number, from 1
+  const char* p;           // start of the next line
+  const char* end;         // end of the text
+  const char* lineBegin = nullptr;
+  const char* lineEnd = nullptr;
+  std::size_t lineNo = 0;  // number of the line last read, from 1
   bool next() {
-    if (!std::getline(in, line)) return false;
+    if (p == end) return false;
+    lineBegin = p;
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    lineEnd = nl ? static_cast<const char*>(nl) : end;
+    p = nl ? lineEnd + 1 : end;
     ++lineNo;
     return true;
   }
+  std::string line() const { return std::string(lineBegin, lineEnd); }
 };
+
+bool isBlank(const char* b, const char* e) {
+  for (; b != e; ++b)
+    if (*b != ' ' && *b != '\t' && *b != '\r' && *b != '\n') return false;
+  return true;
+}
 
 struct HeaderCounts {
   long nRows = -1, nColumns = -1;  // -1: not given
@@ -140,7 +155,8 @@ HeaderCounts readHeader(LineReader& r, StorageTable& t, const std::string& sourc
   HeaderCounts counts;
   std::vector<std::pair<HeaderKey, std::size_t>> seen;  // key, line
   while (r.next()) {
-    const std::string s = trim(r.line);
+    const std::string line = r.line();
+    const std::string s = trim(line);
     if (s == "endheader") {
       endheader = true;
       break;
@@ -155,7 +171,7 @@ HeaderCounts readHeader(LineReader& r, StorageTable& t, const std::string& sourc
     if (eq != std::string::npos && readHeaderKey(s, eq, r.lineNo, sourceName, seen, counts, t)) continue;
     // Any other line, key=value or not, is free description text (OpenSim's and emusim's
     // writers add such lines), kept verbatim.
-    t.description.push_back(r.line);
+    t.description.push_back(line);
   }
   if (!endheader)
     throw Error(sourceName + ": no 'endheader' line; not an OpenSim storage (.sto/.mot) file");
@@ -164,40 +180,45 @@ HeaderCounts readHeader(LineReader& r, StorageTable& t, const std::string& sourc
 
 // The label line after the header (blank lines skipped); it must start with "time".
 std::vector<std::string> readLabels(LineReader& r, const std::string& sourceName) {
+  std::string line = r.lineBegin ? r.line() : std::string();  // kept if no line follows
   while (r.next()) {
-    if (!trim(r.line).empty()) break;
-    r.line.clear();
+    line = r.line();
+    if (!trim(line).empty()) break;
+    line.clear();
   }
-  std::vector<std::string> labels = splitLabels(r.line);
+  std::vector<std::string> labels = splitLabels(line);
   if (labels.empty() || labels.front() != "time")
     throw Error(sourceName + ":" + std::to_string(r.lineNo) +
-                ": expected the column labels starting with 'time', got '" + printable(trim(r.line)) + "'");
+                ": expected the column labels starting with 'time', got '" + printable(trim(line)) + "'");
   return labels;
 }
 
-// The numbers of one data line (separated by blanks, tabs or commas); each must be finite.
-std::vector<double> parseRow(const std::string& line, std::size_t lineNo, const std::vector<std::string>& labels,
+bool isSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; }
+
+[[noreturn]] void throwNotANumber(const char* p, const char* e, std::size_t column, std::size_t lineNo,
+                                  const std::vector<std::string>& labels, const std::string& sourceName) {
+  std::string token;
+  for (const char* c = p; c != e && *c && *c != ' ' && *c != '\t' && *c != '\r' && token.size() < 20; ++c)
+    token += *c;
+  throw Error(sourceName + ":" + std::to_string(lineNo) + ": column " + std::to_string(column + 1) + " ('" +
+              (column < labels.size() ? labels[column] : std::string("?")) + "') is not a finite number: '" +
+              printable(token) + "'");
+}
+
+// The numbers of the data line [p, e) (separated by blanks, tabs or commas; a NUL ends the
+// line, as it ended the C string the reader used to scan); each must be finite.
+std::vector<double> parseRow(const char* p, const char* e, std::size_t lineNo, const std::vector<std::string>& labels,
                              const std::string& sourceName) {
   std::vector<double> row;
-  const char* p = line.c_str();
+  row.reserve(labels.size());
   while (true) {
-    while (*p == ' ' || *p == '\t' || *p == '\r' || *p == ',') ++p;
-    if (*p == '\0') break;
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(p, &end);
-    if (end == p || !std::isfinite(v)) {
-      std::string token;
-      for (const char* c = p; *c && *c != ' ' && *c != '\t' && *c != '\r' && token.size() < 20;
-           ++c)
-        token += *c;
-      throw Error(sourceName + ":" + std::to_string(lineNo) + ": column " +
-                  std::to_string(row.size() + 1) + " ('" +
-                  (row.size() < labels.size() ? labels[row.size()] : std::string("?")) +
-                  "') is not a finite number: '" + printable(token) + "'");
-    }
+    while (p != e && isSeparator(*p)) ++p;
+    if (p == e || *p == '\0') break;
+    const char* stop = nullptr;
+    const double v = parseNumber(p, e, &stop);
+    if (stop == p || !std::isfinite(v)) throwNotANumber(p, e, row.size(), lineNo, labels, sourceName);
     row.push_back(v);
-    p = end;
+    p = stop;
   }
   return row;
 }
@@ -215,24 +236,23 @@ void checkHeaderCounts(const HeaderCounts& counts, const StorageTable& t, const 
 }  // namespace
 
 StorageTable StorageTable::readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the storage file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  std::string text;
+  if (!detail::readWholeFile(path, text)) throw Error(path + ": cannot open the storage file for reading");
+  return parse(text, path);
 }
 
 StorageTable StorageTable::parse(const std::string& text, const std::string& sourceName) {
   StorageTable t;
   t.sourceName = sourceName;
   // A UTF-8 byte-order mark is not part of the first header line.
-  LineReader r{std::istringstream(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text), {}, 0};
+  const std::size_t bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  LineReader r{text.data() + bom, text.data() + text.size()};
   const HeaderCounts counts = readHeader(r, t, sourceName);
   t.labels = readLabels(r, sourceName);
   t.firstDataLine_ = r.lineNo + 1;
   while (r.next()) {
-    if (trim(r.line).empty()) continue;
-    std::vector<double> row = parseRow(r.line, r.lineNo, t.labels, sourceName);
+    if (isBlank(r.lineBegin, r.lineEnd)) continue;
+    std::vector<double> row = parseRow(r.lineBegin, r.lineEnd, r.lineNo, t.labels, sourceName);
     if (row.size() != t.labels.size())
       throw Error(sourceName + ":" + std::to_string(r.lineNo) + ": " + std::to_string(row.size()) +
                   " values, but there are " + std::to_string(t.labels.size()) + " column labels");
@@ -255,39 +275,59 @@ std::size_t StorageTable::columnIndex(const std::string& label) const {
   throw Error(sourceName + ": no column '" + label + "'");
 }
 
-void StorageTable::writeFile(const std::string& path) const {
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const auto& r = rows[k];
-    if (r.size() != labels.size())
+namespace {
+
+// Every row as long as the labels, every value finite, every label and description line one that
+// reads back as written; the messages are built only for the value that fails.
+void checkWritable(const StorageTable& t, const std::string& path) {
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const auto& r = t.rows[k];
+    if (r.size() != t.labels.size())
       throw Error("storage table for " + path + ": a row has " + std::to_string(r.size()) +
-                  " values for " + std::to_string(labels.size()) + " labels");
+                  " values for " + std::to_string(t.labels.size()) + " labels");
     for (std::size_t i = 0; i < r.size(); ++i)
-      checkResultFinite(r[i], path + ": column '" + printable(labels[i]) + "', data row " + std::to_string(k + 1));
+      if (!std::isfinite(r[i]))
+        checkResultFinite(r[i], path + ": column '" + printable(t.labels[i]) + "', data row " + std::to_string(k + 1));
   }
-  for (const std::string& l : labels)
+  for (const std::string& l : t.labels)
     if (l.empty() || l.find_first_of(" \t\r\n") != std::string::npos)
       throw Error(path + ": column label '" + printable(l) + "' is empty or has a blank; it could not be read back");
-  for (const std::string& d : description) {
+  for (const std::string& d : t.description) {
     const auto eq = d.find('=');
     if ((eq != std::string::npos && headerKey(trim(d.substr(0, eq))) != HeaderKey::None) || trim(d) == "endheader")
       throw Error(path + ": the description line '" + printable(d) +
                   "' would be read back as a header key; the writer sets those itself");
   }
-  std::ostringstream out;
-  out << (name.empty() ? std::string("emusim") : headerText(name)) << "\n"
-      << "version=1\n"
-      << "nRows=" << rows.size() << "\n"
-      << "nColumns=" << labels.size() << "\n"
-      << "inDegrees=" << (inDegrees ? "yes" : "no") << "\n";
-  for (const auto& d : description) out << headerText(d) << "\n";
-  out << "endheader\n";
-  for (std::size_t i = 0; i < labels.size(); ++i) out << (i ? "\t" : "") << labels[i];
-  out << "\n";
+}
+
+// The numbers, formatted straight into the text: one buffer for the whole file.
+void appendRows(const std::vector<std::vector<double>>& rows, std::string& out) {
+  char cell[kFullPrecisionMaxChars + 1];
   for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) out << (i ? "\t" : "") << formatFullPrecision(r[i]);
-    out << "\n";
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      char* p = cell;
+      if (i) *p++ = '\t';
+      out.append(cell, formatFullPrecision(r[i], p));
+    }
+    out += '\n';
   }
-  writeFileAtomically(path, out.str());
+}
+
+}  // namespace
+
+void StorageTable::writeFile(const std::string& path) const {
+  checkWritable(*this, path);
+  std::string out = (name.empty() ? std::string("emusim") : headerText(name)) + "\nversion=1\nnRows=" +
+                    std::to_string(rows.size()) + "\nnColumns=" + std::to_string(labels.size()) +
+                    "\ninDegrees=" + (inDegrees ? "yes" : "no") + "\n";
+  for (const auto& d : description) out += headerText(d) + "\n";
+  out += "endheader\n";
+  for (std::size_t i = 0; i < labels.size(); ++i) out += (i ? "\t" : "") + labels[i];
+  out += "\n";
+  // About 24 characters per number and its tab: reserved once, not grown row by row.
+  out.reserve(out.size() + rows.size() * (labels.size() * 25 + 1));
+  appendRows(rows, out);
+  writeFileAtomically(path, out);
 }
 
 }  // namespace emusim

@@ -104,28 +104,35 @@ KinematicsTable KinematicsTable::readFile(const std::string& path) {
     const CsvTable csv = CsvTable::readFile(path);
     const std::size_t t = csv.columnIndex("time");
     if (t != 0) throw Error(path + ": the first column must be 'time'");
-    for (std::size_t r = 0; r < csv.rowCount(); ++r) {
-      k.time_.push_back(csv.value(r, 0));
-      k.lines_.push_back(csv.lineOfRow(r));
-    }
-    for (std::size_t c = 1; c < csv.header().size(); ++c) {
-      k.labels_.push_back(csv.header()[c]);
-      std::vector<double> col;
-      for (std::size_t r = 0; r < csv.rowCount(); ++r) col.push_back(csv.value(r, c));
-      k.columns_.push_back(std::move(col));
+    k.labels_.assign(csv.header().begin() + 1, csv.header().end());
+    k.columns_.assign(k.labels_.size(), std::vector<double>(csv.rowCount()));
+    k.time_.resize(csv.rowCount());
+    k.lines_.resize(csv.rowCount());
+    // Row by row, as the fields lie in the table's buffer (a column at a time would stride
+    // through all of it once per column).
+    try {
+      for (std::size_t r = 0; r < csv.rowCount(); ++r) {
+        k.time_[r] = csv.value(r, 0);
+        k.lines_[r] = csv.lineOfRow(r);
+        for (std::size_t c = 1; c < csv.header().size(); ++c) k.columns_[c - 1][r] = csv.value(r, c);
+      }
+    } catch (const Error&) {
+      // Of several bad fields, the one named is the first column by column, as it always was.
+      for (std::size_t c = 0; c < csv.header().size(); ++c)
+        for (std::size_t r = 0; r < csv.rowCount(); ++r) csv.value(r, c);
+      throw;
     }
   } else if (ext == "mot" || ext == "sto") {
     const StorageTable s = StorageTable::readFile(path);
     k.inDegrees_ = s.inDegreesGiven ? s.inDegrees : (ext == "mot");
+    k.labels_.assign(s.labels.begin() + 1, s.labels.end());
+    k.columns_.assign(k.labels_.size(), std::vector<double>(s.rows.size()));
+    k.time_.resize(s.rows.size());
+    k.lines_.resize(s.rows.size());
     for (std::size_t r = 0; r < s.rows.size(); ++r) {
-      k.time_.push_back(s.rows[r][0]);
-      k.lines_.push_back(s.lineOfRow(r));
-    }
-    for (std::size_t c = 1; c < s.labels.size(); ++c) {
-      k.labels_.push_back(s.labels[c]);
-      std::vector<double> col;
-      for (const auto& row : s.rows) col.push_back(row[c]);
-      k.columns_.push_back(std::move(col));
+      k.time_[r] = s.rows[r][0];
+      k.lines_[r] = s.lineOfRow(r);
+      for (std::size_t c = 1; c < s.labels.size(); ++c) k.columns_[c - 1][r] = s.rows[r][c];
     }
   } else {
     throw Error(path + ": unknown kinematics format '." + ext +
@@ -142,6 +149,48 @@ KinematicsTable KinematicsTable::readFile(const std::string& path) {
   return k;
 }
 
+namespace {
+
+// The column of each coordinate's value, in the model's order. Every coordinate must have one;
+// all that are missing are named in one error, so a file is fixed in one go.
+std::vector<std::size_t> coordinateColumns(const HumanModel& model, const std::map<std::string, std::size_t>& column,
+                                           const std::string& source) {
+  const auto& coords = model.getCoordinates();
+  for (const auto& coord : coords)
+    if (!coord.hasScalarQ)
+      throw Error("kinematics: coordinate '" + coord.name + "' of joint '" + coord.joint +
+                  "' is part of a floating joint; only joints with one q per coordinate can be "
+                  "given as columns");
+  std::vector<std::size_t> out;
+  std::vector<std::string> missing;
+  for (const auto& coord : coords) {
+    const auto it = column.find(coord.name);
+    if (it == column.end()) missing.push_back(coord.name);
+    else out.push_back(it->second);
+  }
+  if (missing.size() == 1) throw Error(source + ": no column for coordinate '" + missing.front() + "'");
+  if (!missing.empty()) {
+    std::string names;
+    for (const std::string& m : missing) names += (names.empty() ? "'" : ", '") + m + "'";
+    throw Error(source + ": no column for coordinates " + names + " (" + std::to_string(missing.size()) + " of the " +
+                std::to_string(coords.size()) + " coordinates of " + model.getDescription().sourceName() +
+                " are missing)");
+  }
+  return out;
+}
+
+// `values` times `scale` into column `col` of `m`.
+void copyScaled(const std::vector<double>& values, double scale, SimTK::Matrix& m, int col) {
+  for (int r = 0; r < m.nrow(); ++r) m(r, col) = values[static_cast<std::size_t>(r)] * scale;
+}
+
+std::vector<double> scaled(std::vector<double> values, double scale) {
+  for (double& v : values) v *= scale;
+  return values;
+}
+
+}  // namespace
+
 CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
                                                     int splineDegree) const {
   const auto& coords = model.getCoordinates();
@@ -152,6 +201,7 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
 
   checkColumnsMatchModel(labels_, model, source_);
   rejectAmbiguousCoordinateNames(model, source_);
+  const std::vector<std::size_t> qColumn = coordinateColumns(model, column, source_);
 
   CoordinateTrajectory out;
   out.time_s = time_;
@@ -170,39 +220,23 @@ CoordinateTrajectory KinematicsTable::toCoordinates(const HumanModel& model,
 
   for (int c = 0; c < n; ++c) {
     const auto& coord = coords[static_cast<std::size_t>(c)];
-    if (!coord.hasScalarQ)
-      throw Error("kinematics: coordinate '" + coord.name + "' of joint '" + coord.joint +
-                  "' is part of a floating joint; only joints with one q per coordinate can be "
-                  "given as columns");
-    auto it = column.find(coord.name);
-    if (it == column.end())
-      throw Error(source_ + ": no column for coordinate '" + coord.name + "'");
     const double scale = (inDegrees_ && coord.rotational) ? M_PI / 180.0 : 1.0;
-    std::vector<double> q = columns_[it->second];
-    for (double& v : q) v *= scale;
-    for (int r = 0; r < frames; ++r) out.q(r, c) = q[static_cast<std::size_t>(r)];
+    const std::vector<double>& q = columns_[qColumn[static_cast<std::size_t>(c)]];
+    copyScaled(q, scale, out.q, c);
 
     auto sp = column.find(coord.name + "_speed");
     auto ac = column.find(coord.name + "_acceleration");
-    std::vector<double> u;
-    if (sp != column.end()) {
-      u = columns_[sp->second];
-      for (double& v : u) v *= scale;
-      for (int r = 0; r < frames; ++r) out.qdot(r, c) = u[static_cast<std::size_t>(r)];
-    }
-    if (ac != column.end()) {
-      std::vector<double> a = columns_[ac->second];
-      for (int r = 0; r < frames; ++r) out.qddot(r, c) = a[static_cast<std::size_t>(r)] * scale;
-    }
+    if (sp != column.end()) copyScaled(columns_[sp->second], scale, out.qdot, c);
+    if (ac != column.end()) copyScaled(columns_[ac->second], scale, out.qddot, c);
     if (sp == column.end() && ac == column.end()) {
-      splineDerivatives(q, coord.name, 1, 2, out.qdot, &out.qddot, c);
+      splineDerivatives(scaled(q, scale), coord.name, 1, 2, out.qdot, &out.qddot, c);
       ++out.speedsFromSpline;
       ++out.accelerationsFromSpline;
     } else if (sp == column.end()) {
-      splineDerivatives(q, coord.name, 1, 0, out.qdot, nullptr, c);
+      splineDerivatives(scaled(q, scale), coord.name, 1, 0, out.qdot, nullptr, c);
       ++out.speedsFromSpline;
     } else if (ac == column.end()) {
-      splineDerivatives(u, coord.name + "_speed", 1, 0, out.qddot, nullptr, c);
+      splineDerivatives(scaled(columns_[sp->second], scale), coord.name + "_speed", 1, 0, out.qddot, nullptr, c);
       ++out.accelerationsFromSpline;
     }
   }

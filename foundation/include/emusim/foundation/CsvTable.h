@@ -20,7 +20,7 @@ public:
   const std::string& sourceName() const { return sourceName_; }
   const std::vector<std::string>& header() const { return header_; }
   const std::vector<std::string>& comments() const { return comments_; }
-  std::size_t rowCount() const { return rows_.size(); }
+  std::size_t rowCount() const { return lines_.size(); }
 
   bool hasColumn(const std::string& name) const;
   // Index of a column; throws emusim::Error naming the file and the columns it has.
@@ -31,7 +31,7 @@ public:
   double value(std::size_t row, std::size_t col) const;
   // The raw text of one column, in row order.
   std::vector<std::string> textColumn(const std::string& name) const;
-  const std::string& text(std::size_t row, std::size_t col) const { return rows_[row][col]; }
+  std::string text(std::size_t row, std::size_t col) const;
   // 1-based line number of a data row in the source, for error messages.
   std::size_t lineOfRow(std::size_t row) const { return lines_[row]; }
 
@@ -39,8 +39,13 @@ private:
   std::string sourceName_;
   std::vector<std::string> comments_;
   std::vector<std::string> header_;
-  std::vector<std::vector<std::string>> rows_;
+  // The fields of every data row, one after another in one buffer (a string per field cost an
+  // allocation per number on large files): field k of the table is
+  // cells_[cellStart_[k], cellStart_[k + 1]), row by row, header_.size() fields a row.
+  std::string cells_;
+  std::vector<std::size_t> cellStart_;
   std::vector<std::size_t> lines_;
+  const char* cell(std::size_t row, std::size_t col, std::size_t& length) const;
 };
 
 }  // namespace emusim
