@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -104,4 +105,29 @@ TEST_CASE("kinematics files with missing, unknown or misordered data are rejecte
                     Catch::Contains("too few") && Catch::Contains("need 6"));
   CHECK_THROWS_WITH(KinematicsTable::readFile("motion.txt"), Catch::Contains("unknown kinematics format"));
   for (const auto& p : {unknown, backwards, few}) std::remove(p.c_str());
+}
+
+TEST_CASE("every missing coordinate column is named in one error, with the file") {
+  const auto model = arm();
+  const std::string none = writeTemp("no_coordinates.csv", "time\n0\n0.1\n0.2\n0.3\n0.4\n0.5\n");
+  CHECK_THROWS_WITH(KinematicsTable::readFile(none).toCoordinates(*model),
+                    Catch::Contains(none + ": no column for coordinates 'shoulder', 'elbow'") &&
+                        Catch::Contains("2 of the 2 coordinates"));
+  std::remove(none.c_str());
+
+  // The astronaut: three columns dropped from a full motion, all three named.
+  const HumanModel astronaut(emusim::UrdfDescription::readFile(emusim_test::astronautFile("astronaut.urdf")), {});
+  std::string header = "time", row = "0";
+  const std::vector<std::string> dropped{"r_knee_flexion", "lumbar_bending", "l_wrist_rotation"};
+  for (const auto& c : astronaut.getCoordinates()) {
+    if (std::find(dropped.begin(), dropped.end(), c.name) != dropped.end()) continue;
+    header += "," + c.name + "," + c.name + "_speed," + c.name + "_acceleration";
+    row += ",0,0,0";
+  }
+  const std::string three = writeTemp("three_missing.csv", header + "\n" + row + "\n");
+  CHECK_THROWS_WITH(KinematicsTable::readFile(three).toCoordinates(astronaut),
+                    Catch::Contains(three + ": no column for coordinates 'r_knee_flexion', 'lumbar_bending', "
+                                            "'l_wrist_rotation'") &&
+                        Catch::Contains("3 of the 31 coordinates"));
+  std::remove(three.c_str());
 }

@@ -1,8 +1,17 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/CsvTable.h"
 
+#include "emusim/foundation/NumberFormat.h"
+
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
 
 using emusim::CsvTable;
 using Catch::Matchers::Contains;
@@ -45,4 +54,40 @@ TEST_CASE("CsvTable reports a missing column and an unreadable file") {
   const CsvTable t = CsvTable::parse("a,b\n1,2\n", "f.csv");
   CHECK_THROWS_WITH(t.column("angle_deg"), Contains("missing column 'angle_deg'") && Contains("a,b"));
   CHECK_THROWS_WITH(CsvTable::readFile("/nonexistent/dir/x.csv"), Contains("/nonexistent/dir/x.csv") && Contains("cannot open"));
+}
+
+TEST_CASE("CsvTable reads back every double that formatFullPrecision writes, to the last bit") {
+  using L = std::numeric_limits<double>;
+  std::vector<double> values{0.0, -0.0, L::min(), -L::min(), L::denorm_min(), -L::denorm_min(), L::max(), L::lowest(),
+                             L::epsilon(), 1e-320, 0.1, 1.0 / 3.0};
+  std::mt19937_64 rng(17);
+  while (values.size() < 5000) {  // random bit patterns: every exponent, subnormals included
+    double v = 0;
+    const std::uint64_t b = rng();
+    std::memcpy(&v, &b, sizeof v);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  std::string text = "i,x\n";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    text += std::to_string(i) + "," + emusim::formatFullPrecision(values[i]) + "\n";
+  const std::vector<double> x = CsvTable::parse(text, "mem").column("x");
+  REQUIRE(x.size() == values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    INFO(emusim::formatFullPrecision(values[i]));
+    REQUIRE(std::memcmp(&x[i], &values[i], sizeof(double)) == 0);
+  }
+}
+
+TEST_CASE("CsvTable reads the numbers that only strtod reads as before") {
+  // A quoted field keeps its blanks (strtod skips them), '+', hex, an underflow to zero.
+  const CsvTable t = CsvTable::parse("a,b,c,d\n\" 1\",+2,0x10,1e-400\n", "f.csv");
+  CHECK(t.value(0, 0) == 1.0);
+  CHECK(t.value(0, 1) == 2.0);
+  CHECK(t.value(0, 2) == 16.0);
+  CHECK(t.value(0, 3) == 0.0);
+  CHECK(t.text(0, 0) == " 1");
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\"2 \"\n", "f.csv").value(0, 1),
+                    Contains("f.csv:2: column 'b': '2 ' is not a number"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,-1e999\n", "f.csv").value(0, 1),
+                    Contains("f.csv:2: column 'b': value '-1e999' is not finite"));
 }
