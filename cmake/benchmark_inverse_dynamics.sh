@@ -3,7 +3,8 @@
 # installs DART 6 if missing, builds both tools and the input generator, writes the 20000-frame
 # motion of the 31-coordinate astronaut (93 columns: value, _speed, _acceleration; smooth
 # sinusoids inside the joint limits, deterministic), checks that the two tools' torques agree,
-# then times them alternately and prints each median wall time and the ratio emusim/DART.
+# then times them alternately and prints each one's median wall and CPU time and the ratios
+# emusim/DART.
 #
 #   bash cmake/benchmark_inverse_dynamics.sh [RUNS]          (RUNS alternations, default 5)
 #
@@ -31,15 +32,17 @@ motion=$work/motion_${frames}.$format
 emusim_run() { "${2:-$build/bin/inverse_dynamics}" --urdf "$urdf" --kinematics "$motion" --output "$1"; }
 dart_run() { "$build/bin/dart_inverse_dynamics" --urdf "$urdf" --kinematics "$motion" --output "$1" 2>/dev/null; }
 
-# Wall time of one command, in seconds.
+# Wall time and CPU time (user + system) of one command, in seconds: "wall cpu". The CPU time
+# is the steadier figure where other jobs share the cores.
 seconds() {
-  local start end
-  start=$(date +%s.%N)
-  "$@"
-  end=$(date +%s.%N)
-  awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f\n", b - a }'
+  local TIMEFORMAT='%R %U %S' t
+  t=$( { time "$@" >/dev/null; } 2>&1 | tail -1)
+  awk -v t="$t" 'BEGIN { split(t, f, " "); printf "%.3f %.3f\n", f[1], f[2] + f[3] }'
 }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# Median of field $1 of the lines on stdin.
+median() { awk -v f="$1" '{ print $f }' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# "median wall W s, median CPU C s (wall of each run: ...)" of a file of "wall cpu" lines.
+summary() { echo "median wall $(median 1 <"$1") s, median CPU $(median 2 <"$1") s (wall of each run: $(awk '{ printf "%s ", $1 }' "$1"))"; }
 
 # The two tools must compute the same torques (same URDF, same motion): largest difference
 # over every frame and coordinate, matched by column label.
@@ -66,12 +69,11 @@ for ((i = 1; i <= runs; ++i)); do
   seconds dart_run "$work/dart.sto" >>"$work/dart.times"
   [[ -z "$baseline" ]] || seconds emusim_run "$work/baseline.sto" "$baseline" >>"$work/baseline.times"
 done
-e=$(median <"$work/emusim.times"); d=$(median <"$work/dart.times")
-echo "emusim inverse_dynamics: median $e s (runs: $(tr '\n' ' ' <"$work/emusim.times"))"
-echo "DART comparator:         median $d s (runs: $(tr '\n' ' ' <"$work/dart.times"))"
-awk -v e="$e" -v d="$d" 'BEGIN { printf "ratio emusim/DART: %.2f\n", e / d }'
+echo "emusim inverse_dynamics: $(summary "$work/emusim.times")"
+echo "DART comparator:         $(summary "$work/dart.times")"
+ratio() { awk -v a="$(median "$3" <"$1")" -v b="$(median "$3" <"$2")" 'BEGIN { printf "%.2f", a / b }'; }
+echo "ratio emusim/DART: $(ratio "$work/emusim.times" "$work/dart.times" 1) (wall), $(ratio "$work/emusim.times" "$work/dart.times" 2) (CPU)"
 if [[ -n "$baseline" ]]; then
-  b=$(median <"$work/baseline.times")
-  echo "baseline $baseline: median $b s (runs: $(tr '\n' ' ' <"$work/baseline.times"))"
-  awk -v b="$b" -v d="$d" 'BEGIN { printf "ratio baseline/DART: %.2f\n", b / d }'
+  echo "baseline $baseline: $(summary "$work/baseline.times")"
+  echo "ratio baseline/DART: $(ratio "$work/baseline.times" "$work/dart.times" 1) (wall), $(ratio "$work/baseline.times" "$work/dart.times" 2) (CPU)"
 fi
