@@ -32,6 +32,12 @@ long splitFields(const char* line, const char* end, std::string& cells, std::vec
     if (!wasQuoted)  // leading blanks were never appended
       while (cells.size() > starts.back() && isTrimmed(cells.back())) cells.pop_back();
   };
+  // Ordinary characters are appended a run at a time (to the next quote inside quotes, to the
+  // next comma outside them, where a quote after the first character is literal).
+  auto run = [end](const char* p, char stop) {
+    const void* hit = std::memchr(p, stop, static_cast<std::size_t>(end - p));
+    return hit ? static_cast<const char*>(hit) : end;
+  };
   for (const char* p = line; p != end; ++p) {
     const char ch = *p;
     if (quoted) {
@@ -41,7 +47,9 @@ long splitFields(const char* line, const char* end, std::string& cells, std::vec
       } else if (ch == '"') {
         quoted = false;
       } else {
-        cells += ch;
+        const char* q = run(p, '"');
+        cells.append(p, q);
+        p = q - 1;
       }
     } else if (ch == '"' && blank) {
       quoted = wasQuoted = true;
@@ -53,7 +61,9 @@ long splitFields(const char* line, const char* end, std::string& cells, std::vec
       wasQuoted = false;
       blank = true;
     } else if (!(blank && isTrimmed(ch))) {
-      cells += ch;
+      const char* q = run(p, ',');
+      cells.append(p, q);
+      p = q - 1;
       blank = false;
     }
   }

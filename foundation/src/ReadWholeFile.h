@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <string>
 
+#include <sys/stat.h>
+
 namespace emusim {
 namespace detail {
 
@@ -14,12 +16,13 @@ inline bool readWholeFile(const std::string& path, std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
   text.clear();
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long size = std::ftell(f);
-    if (size > 0) text.reserve(static_cast<std::size_t>(size));
-    std::rewind(f);
+  // A regular file's length sizes the string (a directory's or a pipe's says nothing).
+  struct stat info {};
+  if (fstat(fileno(f), &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+    text.resize(static_cast<std::size_t>(info.st_size));  // read straight into it
+    text.resize(std::fread(&text[0], 1, text.size(), f));
   }
-  char chunk[1 << 16];
+  char chunk[1 << 16];  // what a file that grew, or has no length (a pipe), has beyond that
   std::size_t n = 0;
   while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) text.append(chunk, n);
   std::fclose(f);
