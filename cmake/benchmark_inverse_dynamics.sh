@@ -20,7 +20,7 @@ build=${EMUSIM_BUILD_DIR:-$root/build}
 frames=${EMUSIM_BENCH_FRAMES:-20000}
 format=${EMUSIM_BENCH_FORMAT:-csv}
 baseline=${EMUSIM_BENCH_BASELINE:-}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build "$build" -j"$(nproc)" --target inverse_dynamics dart_inverse_dynamics generate_kinematics
 
 urdf=$root/models/astronaut/astronaut.urdf

@@ -31,6 +31,7 @@ public:
   double value(std::size_t row, std::size_t col) const;
   // The raw text of one column, in row order.
   std::vector<std::string> textColumn(const std::string& name) const;
+  // The raw text of one field (a copy: the fields are kept in one buffer, not one string each).
   std::string text(std::size_t row, std::size_t col) const;
   // 1-based line number of a data row in the source, for error messages.
   std::size_t lineOfRow(std::size_t row) const { return lines_[row]; }

@@ -32,9 +32,10 @@ public:
   // Reads by extension (.csv, .mot, .sto); throws emusim::Error naming file, line and column.
   static KinematicsTable readFile(const std::string& path);
 
-  // Maps the columns onto the model's coordinates; throws emusim::Error for a missing
-  // coordinate column, a column matching no coordinate, non-increasing time, or too few frames
-  // for the spline (degree + 1) when speeds or accelerations must be computed.
+  // Maps the columns onto the model's coordinates; throws emusim::Error for missing coordinate
+  // columns (every one missing is named, in one error, with the file), a column matching no
+  // coordinate, non-increasing time, or too few frames for the spline (degree + 1) when speeds
+  // or accelerations must be computed.
   CoordinateTrajectory toCoordinates(const HumanModel& model, int splineDegree = 5) const;
 
   const std::string& sourceName() const { return source_; }
