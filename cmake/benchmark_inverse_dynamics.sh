@@ -29,7 +29,13 @@ mkdir -p "$work"
 motion=$work/motion_${frames}.$format
 "$build/bin/generate_kinematics" --urdf "$urdf" --frames "$frames" --output "$motion"
 
-emusim_run() { "${2:-$build/bin/inverse_dynamics}" --urdf "$urdf" --kinematics "$motion" --output "$1"; }
+# --feet right: the URDF tree with its root welded, what the DART tool computes (the default,
+# --feet both, adds the pelvis weld and the constrained solver). A baseline binary from before
+# --feet existed computed the tree by default.
+emusim_run() {
+  if [[ -n "${2:-}" ]]; then "$2" --urdf "$urdf" --kinematics "$motion" --output "$1"
+  else "$build/bin/inverse_dynamics" --urdf "$urdf" --kinematics "$motion" --output "$1" --feet right; fi
+}
 dart_run() { "$build/bin/dart_inverse_dynamics" --urdf "$urdf" --kinematics "$motion" --output "$1" 2>/dev/null; }
 
 # Wall time and CPU time (user + system) of one command, in seconds: "wall cpu". The CPU time
