@@ -2,12 +2,18 @@
 # include Simbody.
 emusim_add_library(suitmodel
   SOURCES
+    src/BranchFit.cpp
+    src/DynamometerRecording.cpp
     src/EverettSurface.cpp
+    src/IdentificationReport.cpp
     src/MajorLoop.cpp
     src/MajorLoopFile.cpp
     src/MonotoneCubic.cpp
     src/PreisachModel.cpp
+    src/RecordingLegs.cpp
+    src/RecordingReplay.cpp
     src/SuitDefinition.cpp
+    src/SuitJointIdentification.cpp
     src/TransitionFamily.cpp
   DEPENDS emusim::foundation)
 
@@ -18,3 +24,6 @@ emusim_add_library(suitjoint
   SIMBODY)
 
 emusim_add_tool(hysteresis_trace SOURCES tools/hysteresis_trace.cpp DEPENDS emusim::suitmodel)
+
+emusim_add_tool(identify_suit_joint SOURCES tools/identify_suit_joint.cpp DEPENDS emusim::suitmodel)
+install(FILES tools/plot_identification.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

@@ -15,3 +15,8 @@ add_test(NAME suitmodel.hysteresis_trace_cli
           $<TARGET_FILE:hysteresis_trace> ${CMAKE_CURRENT_BINARY_DIR}/hysteresis_trace_cli)
 
 emusim_add_test(suitjoint_tests SOURCES suit_joint_force_test.cpp DEPENDS emusim::suitjoint)
+
+# Identification from dynamometer data (issue 12).
+add_executable(make_synthetic_dynamometer make_synthetic_dynamometer.cpp)
+target_link_libraries(make_synthetic_dynamometer PRIVATE emusim::suitmodel)
+emusim_set_warnings(make_synthetic_dynamometer)

@@ -1,0 +1,252 @@
+// identify_suit_joint: a suit joint's Preisach model identified from a dynamometer recording.
+// See --help and SuitJointIdentification.h for the method.
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/Units.h"
+#include "emusim/suitmodel/IdentificationReport.h"
+#include "emusim/suitmodel/PreisachModel.h"
+#include "emusim/suitmodel/SuitJointIdentification.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <spawn.h>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Usage = emusim::UsageError;
+
+const char* kUsage =
+    "usage: identify_suit_joint --data FILE --output DIR [--joint NAME] [options]\n"
+    "\n"
+    "FILE: dynamometer recording, CSV time_s,angle_deg,torque_Nm (leading '#' lines are its\n"
+    "provenance; torque positive when the suit pushes toward smaller angles), any number of\n"
+    "flexion-extension cycles, noisy. Writes into DIR (created; existing files of the same names\n"
+    "are replaced, all together or none):\n"
+    "  NAME_major_loop.csv       major loop (angle_deg,torque_increasing_Nm,torque_decreasing_Nm)\n"
+    "  NAME_reversal_curves.csv  reversal curves (reversal_angle_deg,angle_deg,torque_Nm); both\n"
+    "                            can be named in suit.csv (major_loop_file, reversal_curve_file)\n"
+    "  NAME_replay.csv           time_s,angle_deg,torque_measured_Nm,torque_model_Nm\n"
+    "  NAME_measured_curves.csv  the measured reversal curves averaged onto the grid (inspection)\n"
+    "  report.md, report.csv     errors of the replayed model, coverage of the Preisach triangle\n"
+    "  NAME_identification.png   data vs model, and the Everett surface (matplotlib)\n"
+    "\n"
+    "Options:\n"
+    "  --joint NAME               name of the joint in file names and reports (default joint)\n"
+    "  --reversal-threshold DEG   a reversal is declared once the angle has come back this far\n"
+    "                             from its running extreme (default 2; above the angle noise)\n"
+    "  --saturation-band DEG      turning points this close to the lowest/highest angle count as\n"
+    "                             saturation (default 1)\n"
+    "  --grid-spacing DEG         grid of the loop, curves and Everett nodes (default 2, as\n"
+    "                             suit.csv's models use)\n"
+    "  --no-figure                do not draw the figure\n"
+    "  --help                     this text\n";
+
+double parseNumber(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || !(v > 0))
+    throw Usage{option + " expects a number > 0, got '" + emusim::printable(text) + "'"};
+  return v;
+}
+
+std::map<std::string, std::string> parseOptions(int argc, char** argv) {
+  std::map<std::string, std::string> opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h" || a == "--no-figure") {
+      opt[a] = "1";
+      continue;
+    }
+    static const char* known[] = {"--data", "--output", "--joint", "--reversal-threshold", "--saturation-band",
+                                  "--grid-spacing"};
+    bool ok = false;
+    for (const char* k : known) ok = ok || a == k;
+    if (!ok) throw Usage{"unknown option '" + emusim::printable(a) + "'"};
+    if (i + 1 >= argc) throw Usage{a + " needs a value"};
+    opt[a] = argv[++i];
+  }
+  return opt;
+}
+
+std::string commentBlock(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += "#   " + l + "\n";
+  return s;
+}
+
+std::string majorLoopText(const emusim::MajorLoop& loop, const std::string& joint, const std::string& data,
+                          const std::vector<std::string>& provenance) {
+  std::string s = "# " + joint + " major hysteresis loop identified by identify_suit_joint from " + data + "\n" +
+                  "# (major branches averaged onto the grid; see report.md beside this file). Data provenance:\n" +
+                  commentBlock(provenance) +
+                  "# Columns: angle_deg; torque_increasing_Nm / torque_decreasing_Nm = suit torque while the angle\n"
+                  "#   rises / falls (N m, positive toward smaller angles). The branches meet at both ends.\n"
+                  "angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n";
+  for (std::size_t j = 0; j < loop.angles_rad().size(); ++j)
+    s += emusim::formatFullPrecision(loop.angles_rad()[j] * emusim::kDegPerRad) + "," +
+         emusim::formatFullPrecision(loop.increasingTorques_Nm()[j]) + "," +
+         emusim::formatFullPrecision(loop.decreasingTorques_Nm()[j]) + "\n";
+  return s;
+}
+
+std::string curvesText(const std::vector<emusim::ReversalCurve>& curves, const std::string& header) {
+  std::string s = header + "reversal_angle_deg,angle_deg,torque_Nm\n";
+  for (const auto& c : curves)
+    for (std::size_t j = 0; j < c.angle_rad.size(); ++j)
+      s += emusim::formatFullPrecision(c.reversal_rad * emusim::kDegPerRad) + "," +
+           emusim::formatFullPrecision(c.angle_rad[j] * emusim::kDegPerRad) + "," +
+           emusim::formatFullPrecision(c.torque_Nm[j]) + "\n";
+  return s;
+}
+
+std::vector<emusim::ReversalCurve> asCurves(const std::vector<emusim::MeasuredReversalCurve>& measured) {
+  std::vector<emusim::ReversalCurve> out;
+  for (const auto& m : measured) out.push_back({m.reversal_rad, m.angle_rad, m.torque_Nm});
+  return out;
+}
+
+std::string replayText(const emusim::DynamometerRecording& rec, const emusim::RecordingReplay& replay) {
+  std::string s = "time_s,angle_deg,torque_measured_Nm,torque_model_Nm\n";
+  for (std::size_t i = 0; i < rec.size(); ++i)
+    s += emusim::formatFullPrecision(rec.time_s[i]) + "," + emusim::formatFullPrecision(rec.angle_rad[i] * emusim::kDegPerRad) +
+         "," + emusim::formatFullPrecision(rec.torque_Nm[i]) + "," +
+         emusim::formatResult(replay.modelTorque_Nm[i], "torque_model_Nm", i + 1) + "\n";
+  return s;
+}
+
+// plot_identification.py: the source tree's suitmodel/tools, or share/emusim when installed.
+std::string plotScript() {
+  const fs::path models(emusim::modelsDirectory());
+  for (const fs::path& p : {models.parent_path() / "suitmodel" / "tools" / "plot_identification.py",
+                            models.parent_path() / "plot_identification.py"})
+    if (fs::exists(p)) return p.string();
+  throw emusim::Error("plot_identification.py not found beside " + models.string() + " (use --no-figure to skip the figure)");
+}
+
+void drawFigure(const std::string& folder, const std::string& joint) {
+  const std::string python = "/usr/bin/python3", script = plotScript();
+  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                          const_cast<char*>(folder.c_str()), const_cast<char*>(joint.c_str()), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw emusim::Error("cannot start " + python + " for the figure (use --no-figure to skip it)");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw emusim::Error("the figure script failed (" + script + "); nothing written (use --no-figure to skip the figure)");
+}
+
+// The files go to a scratch folder beside DIR; only a complete set is moved into DIR.
+class ScratchFolder {
+public:
+  explicit ScratchFolder(const fs::path& target) : target_(target) {
+    std::error_code ec;
+    if (fs::exists(target, ec) && !fs::is_directory(target, ec))
+      throw emusim::Error(target.string() + " exists and is not a folder");
+    path_ = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
+    fs::remove_all(path_, ec);
+    if (!fs::create_directories(path_, ec)) throw emusim::Error("cannot create the folder " + path_.string());
+  }
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const fs::path& path() const { return path_; }
+  void commit() {
+    std::error_code ec;
+    if (!fs::exists(target_, ec)) {
+      fs::rename(path_, target_);
+      return;
+    }
+    for (const auto& entry : fs::directory_iterator(path_)) fs::rename(entry.path(), target_ / entry.path().filename());
+  }
+
+private:
+  fs::path target_, path_;
+};
+
+
+emusim::IdentificationOptions identificationOptions(std::map<std::string, std::string>& opt) {
+  emusim::IdentificationOptions o;
+  if (opt.count("--reversal-threshold")) o.reversalThreshold_deg = parseNumber("--reversal-threshold", opt["--reversal-threshold"]);
+  if (opt.count("--saturation-band")) o.saturationBand_deg = parseNumber("--saturation-band", opt["--saturation-band"]);
+  if (opt.count("--grid-spacing")) o.gridSpacing_deg = parseNumber("--grid-spacing", opt["--grid-spacing"]);
+  return o;
+}
+
+std::string checkedJointName(const std::string& joint) {
+  bool ok = !joint.empty();
+  for (char c : joint) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
+  if (!ok) throw Usage{"--joint NAME may contain letters, digits, '_' and '-' only, got '" + emusim::printable(joint) + "'"};
+  return joint;
+}
+
+int run(int argc, char** argv) {
+  std::map<std::string, std::string> opt = parseOptions(argc, argv);
+  if (opt.count("--help") || opt.count("-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!opt.count("--data")) throw Usage{"--data FILE is required"};
+  if (!opt.count("--output")) throw Usage{"--output DIR is required"};
+  const std::string joint = checkedJointName(opt.count("--joint") ? opt["--joint"] : "joint");
+  const emusim::IdentificationOptions options = identificationOptions(opt);
+  const emusim::DynamometerRecording rec = emusim::DynamometerRecording::readFile(opt["--data"]);
+  const emusim::SuitJointIdentification id = emusim::SuitJointIdentification::fromRecording(rec, options);
+
+  ScratchFolder out(opt["--output"]);
+  emusim::IdentificationReport report;
+  report.joint = joint;
+  report.dataFile = opt["--data"];
+  report.majorLoopFile = joint + "_major_loop.csv";
+  report.reversalCurveFile = joint + "_reversal_curves.csv";
+  report.options = options;
+  report.identification = &id;
+  const std::string source = "# " + joint + " first-order reversal curves identified by identify_suit_joint from " +
+                             report.dataFile + "\n# (" + report.modelSummary() + "; see report.md). Data provenance:\n" +
+                             commentBlock(rec.provenance);
+  emusim::writeFileAtomically(out.file(report.majorLoopFile), majorLoopText(id.majorLoop(), joint, report.dataFile, rec.provenance));
+  emusim::writeFileAtomically(out.file(report.reversalCurveFile), curvesText(id.family().curves(), source));
+  emusim::writeFileAtomically(out.file(joint + "_measured_curves.csv"),
+                              curvesText(asCurves(id.measuredCurves()),
+                                         "# measured reversal curves of " + report.dataFile +
+                                             " averaged onto the grid (noisy; for inspection, not a model file)\n"));
+  // The report is about the files as written: both are read back with the ordinary readers.
+  emusim::MajorLoop::fromCsvFile(out.file(report.majorLoopFile));
+  const emusim::PreisachModel model = emusim::PreisachModel::fromReversalCurveFile(out.file(report.reversalCurveFile));
+  report.replay = emusim::RecordingReplay::run(model, rec, id.initialBranch());
+  emusim::writeFileAtomically(out.file(joint + "_replay.csv"), replayText(rec, report.replay));
+  emusim::writeFileAtomically(out.file("report.md"), report.markdown());
+  emusim::writeFileAtomically(out.file("report.csv"), report.csv());
+  if (!opt.count("--no-figure")) drawFigure(out.path().string(), joint);
+  out.commit();
+  std::cout << joint << ": " << report.modelSummary() << "\n"
+            << "  reversals " << id.legs().reversalCount() << ", reversal curves used "
+            << id.legs().count(emusim::LegKind::ReversalCurve) << "\n"
+            << "  replay error: RMS " << report.replay.rms_Nm << " N m, max " << report.replay.max_Nm << " N m\n"
+            << "  Preisach triangle: " << 100 * id.coverage().measuredFraction << " % measured, "
+            << 100 * id.coverage().interpolatedFraction << " % interpolated, " << 100 * id.coverage().extrapolatedFraction
+            << " % extrapolated\n"
+            << "  written to " << opt["--output"] << "/\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }
