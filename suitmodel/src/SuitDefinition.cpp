@@ -8,6 +8,35 @@
 #include <memory>
 
 namespace emusim {
+namespace {
+
+// A model file named in the suit file: absolute, or relative to the suit file's folder.
+std::string modelPath(const std::string& folder, const std::string& file) {
+  return file.rfind('/', 0) == 0 ? file : folder + "/" + file;
+}
+
+// The joint's model: from measured reversal curves if the row names them (errors then carry
+// the suit file's line), else generated from the major loop. Keyed by kind and path so that
+// joints naming the same file share one model.
+std::shared_ptr<const PreisachModel> jointModel(std::map<std::string, std::shared_ptr<const PreisachModel>>& models,
+                                                const std::string& where, const std::string& loopPath,
+                                                const std::string& curvesPath, const FamilyOptions& family,
+                                                const SurfaceOptions& surface, const HistoryOptions& history) {
+  auto& model = models[(curvesPath.empty() ? "loop:" + loopPath : "curves:" + curvesPath)];
+  if (model) return model;
+  if (curvesPath.empty()) {
+    model = std::make_shared<const PreisachModel>(PreisachModel::fromMajorLoopFile(loopPath, family, surface, history));
+    return model;
+  }
+  try {
+    model = std::make_shared<const PreisachModel>(PreisachModel::fromReversalCurveFile(curvesPath, surface, history));
+  } catch (const Error& e) {
+    throw Error(where + ": reversal_curve_file: " + e.what());
+  }
+  return model;
+}
+
+}  // namespace
 
 SuitDefinition SuitDefinition::readFile(const std::string& path, const FamilyOptions& family,
                                         const SurfaceOptions& surface, const HistoryOptions& history) {
@@ -19,6 +48,9 @@ SuitDefinition SuitDefinition::readFile(const std::string& path, const FamilyOpt
   const auto sign = table.column("sign");
   const auto offset_deg = table.column("offset_deg");
   const auto damping = table.column("damping_Nms_per_rad");
+  // Optional column: empty (or absent) = the family generated from major_loop_file.
+  const auto curvesFile = table.hasColumn("reversal_curve_file") ? table.textColumn("reversal_curve_file")
+                                                                 : std::vector<std::string>(table.rowCount());
   const std::string folder = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
 
   SuitDefinition def;
@@ -41,11 +73,10 @@ SuitDefinition SuitDefinition::readFile(const std::string& path, const FamilyOpt
     j.sign = sign[r];
     j.offset_rad = offset_deg[r] * kRadPerDeg;
     j.damping_NmsPerRad = damping[r];
-    const std::string loopPath = loopFile[r].rfind('/', 0) == 0 ? loopFile[r] : folder + "/" + loopFile[r];
-    auto& model = models[loopPath];
-    if (!model)
-      model = std::make_shared<const PreisachModel>(PreisachModel::fromMajorLoopFile(loopPath, family, surface, history));
-    j.model = model;
+    if (loopFile[r].empty() && curvesFile[r].empty())
+      throw Error(where + ": major_loop_file is empty and no reversal_curve_file is given");
+    const std::string curvesPath = curvesFile[r].empty() ? "" : modelPath(folder, curvesFile[r]);
+    j.model = jointModel(models, where, modelPath(folder, loopFile[r]), curvesPath, family, surface, history);
     def.joints_.push_back(std::move(j));
   }
   return def;

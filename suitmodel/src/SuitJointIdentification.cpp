@@ -90,9 +90,10 @@ void checkOrientation(const DynamometerRecording& rec, const Branches& b, const 
       if (f->samples > 0) var += w * w * b.noise_Nm * b.noise_Nm / std::max(1.0, 0.5 * static_cast<double>(f->samples));
   }
   se_J = std::sqrt(var);
-  if (area_J < 0)
+  // Refused only if clearly negative: an area within the noise is "not hysteretic" below.
+  if (area_J < -o.minLoopAreaStandardErrors * se_J)
     throw Error(rec.source + ": the torque-angle loop is traversed counter-clockwise (enclosed area " + num(area_J) +
-                " J < 0: the torque while the angle rises lies below the torque while it falls); a passive suit "
+                " J, standard error " + num(se_J) + " J: the torque while the angle rises lies below the torque while it falls); a passive suit "
                 "joint's loop is clockwise, increasing branch above the decreasing one (check the torque sign)");
   if (area_J < o.minLoopAreaStandardErrors * se_J)
     throw Error(rec.source + ": the torque is not hysteretic: the enclosed area " + num(area_J) + " J is within " +

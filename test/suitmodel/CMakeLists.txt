@@ -5,9 +5,12 @@ emusim_add_test(suitmodel_tests
     monotone_cubic_test.cpp
     transition_family_test.cpp
     everett_surface_test.cpp
+    identification_test.cpp
+    identification_bad_data_test.cpp
     preisach_model_test.cpp
     preisach_reference_test.cpp
     suit_definition_test.cpp
+    suit_definition_curves_test.cpp
   DEPENDS emusim::suitmodel)
 
 add_test(NAME suitmodel.hysteresis_trace_cli

@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
   std::string turning;
   for (double a : p.turning_deg) turning += (turning.empty() ? "" : " ") + fixed(a, 0);
   std::string s =
-      "# SYNTHETIC dynamometer recording of an EMU elbow: NOT MEASURED DATA (models/SOURCES.md [S7]).\n"
+      "# SYNTHETIC dynamometer recording of an EMU elbow: NOT MEASURED DATA (models/SOURCES.md [S13]).\n"
       "# Made by test/suitmodel/make_synthetic_dynamometer (test/suitmodel/SyntheticDynamometer.h).\n"
       "# Model: the shipped elbow loop models/emu/elbow.csv (itself an estimate [E], SOURCES.md [S1]),\n"
       "#   generated power-law family p = 2, 2 deg grid, bilinear cells; history starts ascending at 0 deg.\n"

@@ -1,0 +1,131 @@
+// Identification of a suit joint from dynamometer data (SuitJointIdentification): synthetic
+// recordings of a known model (the shipped elbow loop's generated family) with stated noise.
+#include "SyntheticDynamometer.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/suitmodel/RecordingReplay.h"
+#include "emusim/suitmodel/SuitJointIdentification.h"
+#include "test_support.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace emusim;
+using Catch::Matchers::Contains;
+
+namespace {
+
+PreisachModel truthModel() { return PreisachModel::fromMajorLoopFile(test::shippedLoop("elbow")); }
+
+DynamometerRecording asRecording(const test::SyntheticRecording& r, const std::string& name = "synthetic") {
+  return DynamometerRecording::fromSamples(name, r.time_s, r.angle_deg, r.torque_Nm);
+}
+
+PreisachModel identifiedModel(const SuitJointIdentification& id) { return PreisachModel(id.surface()); }
+
+struct Difference {
+  double rms_Nm = 0, max_Nm = 0;
+};
+
+// Both models along the same true angles, each from the ascending branch at the first angle.
+Difference compare(const PreisachModel& a, const PreisachModel& b, const std::vector<double>& angle_deg) {
+  PreisachHistory ha = a.makeHistory(InitialBranch::Ascending, test::rad(angle_deg.front()));
+  PreisachHistory hb = b.makeHistory(InitialBranch::Ascending, test::rad(angle_deg.front()));
+  Difference d;
+  for (double x : angle_deg) {
+    const double e = a.advance(ha, test::rad(x)) - b.advance(hb, test::rad(x));
+    d.rms_Nm += e * e;
+    d.max_Nm = std::max(d.max_Nm, std::abs(e));
+  }
+  d.rms_Nm = std::sqrt(d.rms_Nm / static_cast<double>(angle_deg.size()));
+  return d;
+}
+
+const test::NoiseLevel kNoise = test::shippedSampleNoise();  // 0.15 N m, 0.05 deg, seed 12
+
+}  // namespace
+
+// Bounds. Each branch node is a local linear fit of the samples within 2 deg: at 20 deg/s and
+// 50 Hz a pass gives about 10 samples there (about 5 effective with the triangular weights),
+// and the least-covered nodes (high angles, 3 major passes plus the curves above) about 15
+// effective samples: standard error sigma / sqrt(15) = 0.04 N m. The model's torque is a
+// difference of such values, so its typical error is about 0.04 N m (RMS bound 0.06 N m). Its
+// largest error sits where the branches are steepest, at 110-115 deg (about 1.5 N m/deg): the
+// range's top end is the largest noisy angle sample, about 2.5 angle sigmas (0.13 deg) above
+// the true 115 deg, which shifts the closing of the loop by up to 0.2 N m; with 4 standard
+// errors of node noise on top, the max bound is 0.35 N m, i.e. within about 2.3 noise sigmas of
+// one sample. A wrong family (e.g. p = 4 instead of 2) errs by about 1 N m inside the loop.
+constexpr double kHeldOutRms_Nm = 0.06;
+constexpr double kHeldOutMax_Nm = 0.35;
+
+TEST_CASE("The identified elbow reproduces a held-out angle sequence of the true model") {
+  const PreisachModel truth = truthModel();
+  test::NoiseLevel noise = kNoise;
+  noise.seed = GENERATE(12, 1, 2, 3, 4, 5);  // the shipped sample's seed and five others
+  CAPTURE(noise.seed);
+  const SuitJointIdentification id = SuitJointIdentification::fromRecording(
+      asRecording(test::synthesize(truth, test::shippedSampleProgramme(), noise)));
+  REQUIRE(id.usesMeasuredCurves());
+  CHECK(id.legs().count(LegKind::ReversalCurve) == 8);  // 20, 35, ..., 105 and the 90 of the nested loop
+  CHECK(id.legs().count(LegKind::HigherOrder) == 2);    // 50 -> 75 and 75 -> 0 of the nested loop
+  // The true family is p = 2; the fit's spread with this noise is about 0.05 (seeds 1-5).
+  CAPTURE(id.powerLawExponent());
+  CHECK(id.powerLawExponent() == Approx(2.0).margin(0.15));
+  // Not in the identification data: other reversal angles, second- and third-order loops.
+  test::AngleProgramme heldOut;
+  heldOut.turning_deg = {0, 60, 25, 100, 40, 85, 10, 115, 70, 90, 30, 110, 0, 45, 5};
+  const Difference d = compare(identifiedModel(id), truth, test::programmeAngles_deg(heldOut));
+  CAPTURE(d.rms_Nm, d.max_Nm);
+  CHECK(d.rms_Nm < kHeldOutRms_Nm);
+  CHECK(d.max_Nm < kHeldOutMax_Nm);
+}
+
+TEST_CASE("The identified elbow reproduces its own input's reversal curves") {
+  const PreisachModel truth = truthModel();
+  const test::SyntheticRecording r = test::synthesize(truth, test::shippedSampleProgramme(), kNoise);
+  const SuitJointIdentification id = SuitJointIdentification::fromRecording(asRecording(r));
+  const PreisachModel model = identifiedModel(id);
+  for (const MeasuredReversalCurve& c : id.measuredCurves()) {
+    // The curve as the data ran it: up from 0 deg to the reversal, down to its lowest angle.
+    const double top_deg = std::round(c.reversal_rad * kDegPerRad), bottom_deg = std::round(c.lowest_rad * kDegPerRad);
+    test::AngleProgramme forc;
+    forc.turning_deg = {0, top_deg, bottom_deg};
+    const Difference d = compare(model, truth, test::programmeAngles_deg(forc));
+    CAPTURE(top_deg, d.rms_Nm, d.max_Nm);
+    CHECK(d.max_Nm < kHeldOutMax_Nm);
+  }
+  // Against the noisy data themselves: replayed, the error is the noise. RMS of 4559 samples of
+  // noise alone is sigma within 1 % (1 / sqrt(2 N)); a model error e adds sqrt(sigma^2 + e^2),
+  // so 10 % allows e up to 0.07 N m RMS, the held-out bound.
+  const RecordingReplay replay = RecordingReplay::run(model, asRecording(r), id.initialBranch());
+  CHECK(replay.rms_Nm == Approx(kNoise.torqueSigma_Nm).epsilon(0.10));
+  CHECK(id.branchNoise_Nm() == Approx(kNoise.torqueSigma_Nm).epsilon(0.10));
+}
+
+TEST_CASE("Data with only a major loop give the generated family of the extracted loop") {
+  test::AngleProgramme p;
+  p.turning_deg = {0, 115, 0, 115, 0, 115, 0};
+  const PreisachModel truth = truthModel();
+  const SuitJointIdentification id = SuitJointIdentification::fromRecording(asRecording(test::synthesize(truth, p, kNoise)));
+  CHECK_FALSE(id.usesMeasuredCurves());
+  CHECK(id.powerLawExponent() == FamilyOptions{}.powerLawExponent);
+  // Exactly TransitionFamily::generate with the defaults, from the extracted loop.
+  const TransitionFamily generated = TransitionFamily::generate(id.majorLoop());
+  REQUIRE(generated.curves().size() == id.family().curves().size());
+  for (std::size_t k = 0; k < generated.curves().size(); ++k) {
+    CHECK(generated.curves()[k].angle_rad == id.family().curves()[k].angle_rad);
+    CHECK(generated.curves()[k].torque_Nm == id.family().curves()[k].torque_Nm);
+  }
+  // Only major descents (their tops lie within the saturation band of the highest angle): the
+  // triangle is all extrapolated but for the strip along the top.
+  CHECK(id.legs().count(LegKind::ReversalCurve) == 0);
+  CHECK(id.coverage().lowestReversal_rad >= id.majorLoop().maxAngle_rad() - test::rad(IdentificationOptions{}.saturationBand_deg));
+  CHECK(id.coverage().extrapolatedFraction > 0.95);
+  // The true model is itself a generated family, so this one is as good as the held-out bound.
+  test::AngleProgramme heldOut;
+  heldOut.turning_deg = {0, 60, 25, 100, 40, 115, 0};
+  const Difference d = compare(identifiedModel(id), truth, test::programmeAngles_deg(heldOut));
+  CAPTURE(d.rms_Nm, d.max_Nm);
+  CHECK(d.max_Nm < kHeldOutMax_Nm);
+}
