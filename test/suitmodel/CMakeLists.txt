@@ -23,3 +23,7 @@ emusim_add_test(suitjoint_tests SOURCES suit_joint_force_test.cpp DEPENDS emusim
 add_executable(make_synthetic_dynamometer make_synthetic_dynamometer.cpp)
 target_link_libraries(make_synthetic_dynamometer PRIVATE emusim::suitmodel)
 emusim_set_warnings(make_synthetic_dynamometer)
+add_test(NAME suitmodel.identify_suit_joint_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identify_suit_joint_cli_test.sh
+          $<TARGET_FILE:identify_suit_joint> $<TARGET_FILE:make_synthetic_dynamometer> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/identify_suit_joint_cli)

@@ -55,7 +55,7 @@ const test::NoiseLevel kNoise = test::shippedSampleNoise();  // 0.15 N m, 0.05 d
 // range's top end is the largest noisy angle sample, about 2.5 angle sigmas (0.13 deg) above
 // the true 115 deg, which shifts the closing of the loop by up to 0.2 N m; with 4 standard
 // errors of node noise on top, the max bound is 0.35 N m, i.e. within about 2.3 noise sigmas of
-// one sample. A wrong family (e.g. p = 4 instead of 2) errs by about 1 N m inside the loop.
+// one sample. Observed over the six seeds: RMS 0.028 .. 0.032 N m, max 0.11 .. 0.17 N m.
 constexpr double kHeldOutRms_Nm = 0.06;
 constexpr double kHeldOutMax_Nm = 0.35;
 
@@ -69,16 +69,26 @@ TEST_CASE("The identified elbow reproduces a held-out angle sequence of the true
   REQUIRE(id.usesMeasuredCurves());
   CHECK(id.legs().count(LegKind::ReversalCurve) == 8);  // 20, 35, ..., 105 and the 90 of the nested loop
   CHECK(id.legs().count(LegKind::HigherOrder) == 2);    // 50 -> 75 and 75 -> 0 of the nested loop
-  // The true family is p = 2; the fit's spread with this noise is about 0.05 (seeds 1-5).
+  // The true family is p = 2; fits over these seeds gave 1.965 .. 2.000.
   CAPTURE(id.powerLawExponent());
   CHECK(id.powerLawExponent() == Approx(2.0).margin(0.15));
   // Not in the identification data: other reversal angles, second- and third-order loops.
   test::AngleProgramme heldOut;
   heldOut.turning_deg = {0, 60, 25, 100, 40, 85, 10, 115, 70, 90, 30, 110, 0, 45, 5};
-  const Difference d = compare(identifiedModel(id), truth, test::programmeAngles_deg(heldOut));
+  const std::vector<double> angles_deg = test::programmeAngles_deg(heldOut);
+  const Difference d = compare(identifiedModel(id), truth, angles_deg);
   CAPTURE(d.rms_Nm, d.max_Nm);
   CHECK(d.rms_Nm < kHeldOutRms_Nm);
   CHECK(d.max_Nm < kHeldOutMax_Nm);
+  // The bounds separate: the same extracted loop with a wrong family shape (p = 4) misses them.
+  FamilyOptions wrong;
+  wrong.powerLawExponent = 4.0;
+  const PreisachModel wrongModel(std::make_shared<const EverettSurface>(
+      EverettSurface::fromFamily(TransitionFamily::generate(id.majorLoop(), wrong))));
+  const Difference w = compare(wrongModel, truth, angles_deg);
+  CAPTURE(w.rms_Nm, w.max_Nm);
+  CHECK(w.rms_Nm > 2 * kHeldOutRms_Nm);
+  CHECK(w.max_Nm > 2 * kHeldOutMax_Nm);
 }
 
 TEST_CASE("The identified elbow reproduces its own input's reversal curves") {
