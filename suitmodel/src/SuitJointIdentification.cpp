@@ -95,25 +95,40 @@ void checkOrientation(const DynamometerRecording& rec, const Branches& b, const 
     throw Error(rec.source + ": the torque-angle loop is traversed counter-clockwise (enclosed area " + num(area_J) +
                 " J, standard error " + num(se_J) + " J: the torque while the angle rises lies below the torque while it falls); a passive suit "
                 "joint's loop is clockwise, increasing branch above the decreasing one (check the torque sign)");
-  if (area_J < o.minLoopAreaStandardErrors * se_J)
+  if (!(area_J > 0) || area_J < o.minLoopAreaStandardErrors * se_J)
     throw Error(rec.source + ": the torque is not hysteretic: the enclosed area " + num(area_J) + " J is within " +
                 num(o.minLoopAreaStandardErrors) + " standard errors (" + num(se_J) + " J) of zero");
 }
 
-// A provisional loop: each branch made non-decreasing, the increasing one kept above.
-MajorLoop monotoneLoop(const std::string& name, const Branches& b, std::vector<double>& inc, std::vector<double>& dec) {
-  std::vector<double> weight(b.node_rad.size());
-  for (std::size_t j = 0; j < weight.size(); ++j) weight[j] = std::max(1e-9, b.incFit[j].weight);
-  inc = detail::isotonicNonDecreasing(b.inc_Nm, weight);
-  for (std::size_t j = 0; j < weight.size(); ++j) weight[j] = std::max(1e-9, b.decFit[j].weight);
-  dec = detail::isotonicNonDecreasing(b.dec_Nm, weight);
-  inc.front() = dec.front() = 0.5 * (inc.front() + dec.front());
-  inc.back() = dec.back() = 0.5 * (inc.back() + dec.back());
+// A branch made non-decreasing between its fixed end values (the loop's saturation torques):
+// isotonic projection of the interior nodes, then clamped between the ends (which keeps it
+// monotone), so a loop whose measured branches do not quite meet still gives monotone legs.
+std::vector<double> monotoneBranch(const std::vector<double>& value, const std::vector<NodeFit>& fit, double first,
+                                   double last) {
+  const std::size_t n = value.size();
+  std::vector<double> interior(value.begin() + 1, value.end() - 1), weight;
+  for (std::size_t j = 1; j + 1 < n; ++j) weight.push_back(std::max(1e-9, fit[j].weight));
+  interior = detail::isotonicNonDecreasing(interior, weight);
+  std::vector<double> out{first};
+  for (double v : interior) out.push_back(std::clamp(v, first, last));
+  out.push_back(last);
+  return out;
+}
+
+// A provisional loop: each branch monotone, the increasing one kept above.
+MajorLoop monotoneLoop(const DynamometerRecording& rec, const Branches& b, std::vector<double>& inc,
+                       std::vector<double>& dec) {
+  const double first = b.inc_Nm.front(), last = b.inc_Nm.back();  // both branches' mean at the ends
+  if (!(last > first))
+    throw Error(rec.source + ": the torque at the highest angle (" + num(last) + " N m) is not above the torque at the "
+                "lowest angle (" + num(first) + " N m): a suit joint's torque rises with the angle (check the torque sign)");
+  inc = monotoneBranch(b.inc_Nm, b.incFit, first, last);
+  dec = monotoneBranch(b.dec_Nm, b.decFit, first, last);
   for (std::size_t j = 0; j < inc.size(); ++j)
     if (inc[j] < dec[j]) inc[j] = dec[j] = 0.5 * (inc[j] + dec[j]);
   std::vector<double> angle_deg;
   for (double a : b.node_rad) angle_deg.push_back(a * kDegPerRad);
-  return MajorLoop::fromTable(name, angle_deg, inc, dec);
+  return MajorLoop::fromTable(rec.source, angle_deg, inc, dec);
 }
 
 // One reversal-curve sample, precomputed for the exponent search: torque = dec + width * s^p.
@@ -275,7 +290,7 @@ SuitJointIdentification SuitJointIdentification::fromRecording(const Dynamometer
   id.noise_Nm_ = b.noise_Nm;
   checkOrientation(rec, b, o, id.area_J_, id.areaSe_J_);
   std::vector<double> incMono, decMono;
-  const MajorLoop provisional = monotoneLoop(rec.source, b, incMono, decMono);
+  const MajorLoop provisional = monotoneLoop(rec, b, incMono, decMono);
   const std::vector<CurveSample> samples = curveSamples(rec, id.legs_, provisional);
   FamilyOptions family;
   family.curveSpacing_deg = o.gridSpacing_deg;

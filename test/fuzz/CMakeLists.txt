@@ -5,7 +5,7 @@
 if(POLICY CMP0110)
   cmake_policy(SET CMP0110 NEW)  # test names with spaces and colons, like the rest of the suite
 endif()
-set(EMUSIM_FUZZ_TARGETS csv_table major_loop reversal_curves storage urdf suit_definition)
+set(EMUSIM_FUZZ_TARGETS csv_table major_loop reversal_curves storage urdf suit_definition dynamometer)
 if(TARGET emusim::tasks)
   list(APPEND EMUSIM_FUZZ_TARGETS task_file)
 endif()

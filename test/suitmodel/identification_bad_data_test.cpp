@@ -46,6 +46,13 @@ TEST_CASE("A torque without hysteresis is refused") {
   test::GaussianNoise noise(7);
   for (std::size_t i = 0; i < r.torque_Nm.size(); ++i) r.torque_Nm[i] = 0.1 * r.trueAngle_deg[i] + 0.15 * noise.next();
   CHECK_THROWS_WITH(identify(r), Contains("bad.csv: the torque is not hysteretic") && Contains("standard errors"));
+  // A constant torque without noise: zero area, zero standard error.
+  std::fill(r.torque_Nm.begin(), r.torque_Nm.end(), 1.0);
+  CHECK_THROWS_WITH(identify(r), Contains("bad.csv: the torque is not hysteretic: the enclosed area 0 J"));
+  // Clockwise, but the torque falls with the angle (a spring pulling the wrong way).
+  test::SyntheticRecording falling = elbowRun({0, 115, 0, 115, 0});
+  for (std::size_t i = 0; i < falling.torque_Nm.size(); ++i) falling.torque_Nm[i] -= 0.3 * falling.trueAngle_deg[i];
+  CHECK_THROWS_WITH(identify(falling), Contains("bad.csv: the torque at the highest angle") && Contains("is not above"));
 }
 
 TEST_CASE("Too few curves or points for a surface are refused, saying what is missing") {

@@ -15,7 +15,7 @@
 //    TransitionFamily::generate whose exponent p minimises the squared torque residual of every
 //    reversal-curve sample. Why not the resampled curves themselves: the Everett surface's
 //    validity rule is a rule on the mixed second differences of the curves on the 2-degree
-//    grid, about 1e-3 N m per cell for an EMU-sized loop, far below any dynamometer's noise
+//    grid, of order 1e-3 N m per cell for an EMU-sized loop (median 2e-3 for the elbow), far below any dynamometer's noise
 //    after averaging (1e-2..1e-1 N m), so noisy curves taken as they are fail it almost
 //    everywhere. Without interior reversal curves, p is FamilyOptions' default (2): the model
 //    is then exactly the generated family of the extracted major loop.
