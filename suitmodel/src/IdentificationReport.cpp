@@ -1,6 +1,5 @@
 #include "emusim/suitmodel/IdentificationReport.h"
 
-#include "emusim/foundation/Error.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/Units.h"
 
@@ -36,19 +35,19 @@ std::vector<Row> rows(const IdentificationReport& r) {
       {"higher_order_legs_unused", static_cast<double>(id.legs().count(LegKind::HigherOrder)), "1", "legs that start from a partial history (not used)"},
       {"min_angle_deg", id.majorLoop().minAngle_rad() * kDegPerRad, "deg", "lowest turning angle: negative saturation"},
       {"max_angle_deg", id.majorLoop().maxAngle_rad() * kDegPerRad, "deg", "highest turning angle: positive saturation"},
-      {"grid_spacing_deg", r.options.gridSpacing_deg, "deg", "grid of the major loop, the reversal curves and the Everett nodes"},
+      {"grid_spacing_deg", r.options.gridSpacing_deg, "deg", "grid of the major loop; the reversal curves and the Everett nodes"},
       {"reversal_threshold_deg", r.options.reversalThreshold_deg, "deg", "hysteresis threshold of the reversal rule"},
       {"power_law_exponent", id.powerLawExponent(), "1", id.usesMeasuredCurves() ? "fitted to the measured reversal curves" : "default (no measured reversal curves)"},
       {"measured_reversal_curves", id.usesMeasuredCurves() ? 1.0 : 0.0, "1", "1: exponent from measured curves; 0: generated family"},
       {"loop_area_J", id.loopArea_J(), "J", "area enclosed by the extracted major loop (work per major cycle)"},
-      {"loop_area_standard_error_J", id.loopAreaStandardError_J(), "J", "estimate, from the branch noise"},
+      {"loop_area_standard_error_J", id.loopAreaStandardError_J(), "J", "estimate from the branch noise"},
       {"branch_noise_Nm", id.branchNoise_Nm(), "N m", "RMS residual of the branch samples about the grid fit (noise estimate)"},
       {"reversal_curve_fit_rms_Nm", id.reversalCurveFitRms_Nm(), "N m", "RMS residual of the reversal-curve samples about the identified family"},
-      {"replay_rms_error_Nm", r.replay.rms_Nm, "N m", "model replayed on the recorded angles vs measured torque, RMS"},
-      {"replay_max_error_Nm", r.replay.max_Nm, "N m", "same, largest absolute error"},
+      {"replay_rms_error_Nm", r.replay.rms_Nm, "N m", "RMS of the model replayed on the recorded angles minus the measured torque"},
+      {"replay_max_error_Nm", r.replay.max_Nm, "N m", "same; largest absolute error"},
       {"triangle_measured_fraction", c.measuredFraction, "1", "Preisach triangle area within half a grid spacing of a measured descent"},
-      {"triangle_interpolated_fraction", c.interpolatedFraction, "1", "area between measured reversal angles, from the fitted family"},
-      {"triangle_extrapolated_fraction", c.extrapolatedFraction, "1", "area below the lowest measured reversal angle, from the fitted family"},
+      {"triangle_interpolated_fraction", c.interpolatedFraction, "1", "area between measured reversal angles (from the fitted family)"},
+      {"triangle_extrapolated_fraction", c.extrapolatedFraction, "1", "area below the lowest measured reversal angle (from the fitted family)"},
       {"lowest_reversal_deg", c.lowestReversal_rad * kDegPerRad, "deg", "lowest reversal angle of a measured descent"},
       {"highest_reversal_deg", c.highestReversal_rad * kDegPerRad, "deg", "highest reversal angle of a measured descent"},
   };
@@ -66,6 +65,7 @@ std::string IdentificationReport::modelSummary() const {
          shortNumber(id.powerLawExponent()) + " fitted to them, on the extracted major loop";
 }
 
+// The CSV has one field per column: a meaning never holds a comma (checked by the CLI test).
 std::string IdentificationReport::csv() const {
   std::string s = "quantity,value,unit,meaning\n";
   for (const Row& row : rows(*this))

@@ -20,14 +20,17 @@ std::vector<std::size_t> turningPoints(const std::vector<double>& a, double thre
     if (direction == 0) {
       if (a[i] > a[hi]) hi = i;
       if (a[i] < a[lo]) lo = i;
-      if (a[i] >= a[lo] + threshold) direction = 1, tp[0] = lo, ext = i;
-      else if (a[i] <= a[hi] - threshold) direction = -1, tp[0] = hi, ext = i;
-    } else if (direction > 0) {
-      if (a[i] > a[ext]) ext = i;
-      else if (a[i] <= a[ext] - threshold) tp.push_back(ext), direction = -1, ext = i;
-    } else {
-      if (a[i] < a[ext]) ext = i;
-      else if (a[i] >= a[ext] + threshold) tp.push_back(ext), direction = 1, ext = i;
+      if (a[i] >= a[lo] + threshold || a[i] <= a[hi] - threshold) {
+        direction = a[i] >= a[lo] + threshold ? 1 : -1;
+        tp[0] = direction > 0 ? lo : hi;
+        ext = i;
+      }
+    } else if (direction * (a[i] - a[ext]) > 0) {
+      ext = i;  // a new extreme of the current leg
+    } else if (direction * (a[ext] - a[i]) >= threshold) {
+      tp.push_back(ext);  // came back far enough: ext was a reversal
+      direction = -direction;
+      ext = i;
     }
   }
   if (direction != 0) {

@@ -171,7 +171,7 @@ double fitExponent(const std::vector<CurveSample>& samples) {
   }
   double lo = std::max(1.0, best - 0.1), hi = std::min(12.0, best + 0.1);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int k = 0; k < 40; ++k) {
+  for (int k = 0; k < 60; ++k) {  // 0.2 * 0.618^60: p to 6e-14
     const double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     if (squaredResidual(samples, x1) < squaredResidual(samples, x2)) hi = x2;
     else lo = x1;
@@ -262,10 +262,19 @@ TriangleCoverage triangleCoverage(const RecordingLegs& legs, double m, double M,
   return c;
 }
 
+void checkOptions(const IdentificationOptions& o) {
+  const double positive[] = {o.reversalThreshold_deg, o.saturationBand_deg, o.gridSpacing_deg, o.fitWindow_spacings,
+                             o.minLoopAreaStandardErrors};
+  for (double v : positive)
+    if (!(v > 0) || !std::isfinite(v)) throw Error("identification options: every angle, window and factor must be finite and > 0");
+  if (o.minSamplesPerNode < 2) throw Error("identification options: minSamplesPerNode must be >= 2 (a line needs two)");
+}
+
 }  // namespace
 
 SuitJointIdentification SuitJointIdentification::fromRecording(const DynamometerRecording& rec,
                                                                const IdentificationOptions& o) {
+  checkOptions(o);
   SuitJointIdentification id;
   id.legs_ = RecordingLegs::find(rec, o.reversalThreshold_deg * kRadPerDeg, o.saturationBand_deg * kRadPerDeg);
   const double m = id.legs_.minAngle_rad(), M = id.legs_.maxAngle_rad(), h = o.gridSpacing_deg * kRadPerDeg;
