@@ -158,7 +158,9 @@ public:
       throw emusim::Error(target.string() + " exists and is not a folder");
     path_ = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
     fs::remove_all(path_, ec);
-    if (!fs::create_directories(path_, ec)) throw emusim::Error("cannot create the folder " + path_.string());
+    // Not create_directories: a missing parent is the user's typo, and nothing may be written.
+    if (!fs::create_directory(path_, ec))
+      throw emusim::Error("cannot create the folder " + path_.string() + " (does the folder it goes in exist?)");
   }
   ~ScratchFolder() {
     std::error_code ec;

@@ -81,6 +81,9 @@ expect_error "unreadable" "cannot open" --data "$dir/absent.csv"
 expect_error "bad joint name" "--joint NAME may contain" --data "$sample" --joint "../x"
 expect_error "bad threshold" "--reversal-threshold expects a number > 0" --data "$sample" --reversal-threshold -1
 expect_error "unknown option" "unknown option '--speed'" --data "$sample" --speed 3
+"$tool" --data "$sample" --output "$dir/absent/out" --no-figure > /dev/null 2> "$dir/stderr" && fail "missing parent folder: exit code 0"
+grep -q "^error: cannot create the folder" "$dir/stderr" || fail "missing parent folder: $(cat "$dir/stderr")"
+[[ ! -e "$dir/absent" ]] || fail "missing parent folder: it was created"
 "$tool" --help | grep -q "usage: identify_suit_joint" || fail "--help"
 
 if [[ $failures -ne 0 ]]; then
