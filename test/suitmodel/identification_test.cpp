@@ -67,6 +67,8 @@ TEST_CASE("The identified elbow reproduces a held-out angle sequence of the true
   const SuitJointIdentification id = SuitJointIdentification::fromRecording(
       asRecording(test::synthesize(truth, test::shippedSampleProgramme(), noise)));
   REQUIRE(id.usesMeasuredCurves());
+  // The reversal rule finds exactly the programme's 23 interior turning points in the noise.
+  CHECK(id.legs().reversalCount() == test::shippedSampleProgramme().turning_deg.size() - 2);
   CHECK(id.legs().count(LegKind::ReversalCurve) == 8);  // 20, 35, ..., 105 and the 90 of the nested loop
   CHECK(id.legs().count(LegKind::HigherOrder) == 2);    // 50 -> 75 and 75 -> 0 of the nested loop
   // The true family is p = 2; fits over these seeds gave 1.965 .. 2.000.
