@@ -15,11 +15,12 @@
 namespace emusim::test {
 
 // Legs between consecutive turning angles; each leg is a half-cosine ramp (zero speed at
-// the turns, as a dynamometer reverses) whose mean speed is meanSpeed_degPerS.
+// the turns, as a dynamometer reverses) or a constant-speed ramp, of mean speed meanSpeed_degPerS.
 struct AngleProgramme {
   std::vector<double> turning_deg;
   double meanSpeed_degPerS = 20.0;
   double sampleRate_Hz = 50.0;
+  bool constantSpeed = false;  // true: triangle legs (constant speed, abrupt reversals)
 };
 
 struct NoiseLevel {
@@ -61,7 +62,10 @@ inline std::vector<double> programmeAngles_deg(const AngleProgramme& p) {
   for (std::size_t k = 0; k + 1 < p.turning_deg.size(); ++k) {
     const double a = p.turning_deg[k], b = p.turning_deg[k + 1];
     const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(b - a) / p.meanSpeed_degPerS / dt)));
-    for (int i = 1; i <= steps; ++i) out.push_back(a + (b - a) * 0.5 * (1.0 - std::cos(kPi * i / steps)));
+    for (int i = 1; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      out.push_back(a + (b - a) * (p.constantSpeed ? t : 0.5 * (1.0 - std::cos(kPi * t))));
+    }
   }
   return out;
 }

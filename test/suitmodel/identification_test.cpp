@@ -93,6 +93,28 @@ TEST_CASE("The identified elbow reproduces a held-out angle sequence of the true
   CHECK(w.max_Nm > 2 * kHeldOutMax_Nm);
 }
 
+TEST_CASE("The bounds scale with the noise: triangle legs, 100 Hz, twice the noise") {
+  // Another protocol: constant-speed legs at 30 deg/s with abrupt reversals, 100 Hz, sigma
+  // 0.3 N m and 0.1 deg. Samples per pass near a node: about 13 (10 above), so the node
+  // standard error is about 2 * 0.04 / sqrt(1.3) = 0.07 N m and the top end's outward bias
+  // doubles with the angle noise: both bounds double.
+  const PreisachModel truth = truthModel();
+  test::AngleProgramme p = test::shippedSampleProgramme();
+  p.constantSpeed = true;
+  p.meanSpeed_degPerS = 30;
+  p.sampleRate_Hz = 100;
+  test::NoiseLevel noise{0.3, 0.1, GENERATE(12, 1, 2)};
+  CAPTURE(noise.seed);
+  const SuitJointIdentification id = SuitJointIdentification::fromRecording(asRecording(test::synthesize(truth, p, noise)));
+  CHECK(id.legs().count(LegKind::ReversalCurve) == 8);
+  test::AngleProgramme heldOut;
+  heldOut.turning_deg = {0, 60, 25, 100, 40, 85, 10, 115, 70, 90, 30, 110, 0, 45, 5};
+  const Difference d = compare(identifiedModel(id), truth, test::programmeAngles_deg(heldOut));
+  CAPTURE(id.powerLawExponent(), d.rms_Nm, d.max_Nm);
+  CHECK(d.rms_Nm < 2 * kHeldOutRms_Nm);
+  CHECK(d.max_Nm < 2 * kHeldOutMax_Nm);
+}
+
 TEST_CASE("The identified elbow reproduces its own input's reversal curves") {
   const PreisachModel truth = truthModel();
   const test::SyntheticRecording r = test::synthesize(truth, test::shippedSampleProgramme(), kNoise);
