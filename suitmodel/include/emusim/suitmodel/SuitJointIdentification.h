@@ -15,13 +15,14 @@
 //    TransitionFamily::generate whose exponent p minimises the squared torque residual of every
 //    reversal-curve sample. Why not the resampled curves themselves: the Everett surface's
 //    validity rule is a rule on the mixed second differences of the curves on the 2-degree
-//    grid, of order 1e-3 N m per cell for an EMU-sized loop (median 2e-3 for the elbow), far below any dynamometer's noise
-//    after averaging (1e-2..1e-1 N m), so noisy curves taken as they are fail it almost
-//    everywhere. Even noise-free (a trial on the shipped sample's programme without noise:
-//    the averaged measured curves at their reversal angles, this family between them) the grid
-//    fit's own bias on the curving branches broke the rule by 1.5e-3 N m, and by 5e-5 N m with a
-//    quarter of the window at 200 Hz. Without interior reversal curves, p is FamilyOptions' default (2): the model
-//    is then exactly the generated family of the extracted major loop.
+//    grid, of order 1e-3 N m per cell for an EMU-sized loop (median 2e-3 for the elbow), far
+//    below any dynamometer's noise after averaging (1e-2..1e-1 N m), so noisy curves taken as
+//    they are fail it almost everywhere. Even noise-free (a trial on the shipped sample's
+//    programme without noise: the averaged measured curves at their reversal angles, this
+//    family between them) the grid fit's own bias on the curving branches broke the rule by
+//    1.5e-3 N m, and by 5e-5 N m with a quarter of the window at 200 Hz. Without interior
+//    reversal curves, p is FamilyOptions' default (2): the model is then exactly the generated
+//    family of the extracted major loop.
 // 5. Width regularised so that width / (angle - min)^q does not increase, q = min(p, 2): the
 //    validity condition of the power-law family for p and for the default exponent, so the
 //    major-loop file alone is also a valid model.
