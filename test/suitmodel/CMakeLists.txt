@@ -7,6 +7,7 @@ emusim_add_test(suitmodel_tests
     everett_surface_test.cpp
     identification_test.cpp
     identification_bad_data_test.cpp
+    recording_legs_test.cpp
     preisach_model_test.cpp
     preisach_reference_test.cpp
     suit_definition_test.cpp
