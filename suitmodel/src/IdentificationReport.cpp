@@ -53,6 +53,8 @@ std::vector<Row> rows(const IdentificationReport& r) {
       {"loop_area_J", id.loopArea_J(), "J", "area enclosed by the extracted major loop (work per major cycle)"},
       {"loop_area_standard_error_J", id.loopAreaStandardError_J(), "J", "estimate from the branch noise"},
       {"branch_noise_Nm", id.branchNoise_Nm(), "N m", "RMS residual of the branch samples about the grid fit (noise estimate)"},
+      {"angle_noise_deg", id.angleNoise_rad() * kDegPerRad, "deg",
+       "estimate from second differences; the range ends are extreme samples: biased outward by a few times this"},
       {"reversal_curve_fit_rms_Nm", id.reversalCurveFitRms_Nm(), "N m", "RMS residual of the reversal-curve samples about the identified family"},
       {"replay_rms_error_Nm", r.replay.rms_Nm, "N m", "RMS of the model replayed on the recorded angles minus the measured torque"},
       {"replay_max_error_Nm", r.replay.max_Nm, "N m", "same; largest absolute error"},

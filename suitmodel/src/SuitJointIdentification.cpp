@@ -262,6 +262,16 @@ TriangleCoverage triangleCoverage(const RecordingLegs& legs, double m, double M,
   return c;
 }
 
+// For white noise of sigma on smooth motion, a second difference has sigma * sqrt(6) and its
+// median absolute value is 0.6745 of that.
+double secondDifferenceNoise(const std::vector<double>& a) {
+  std::vector<double> d2;
+  for (std::size_t i = 1; i + 1 < a.size(); ++i) d2.push_back(std::abs(a[i + 1] - 2.0 * a[i] + a[i - 1]));
+  if (d2.empty()) return 0.0;
+  std::nth_element(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(d2.size() / 2), d2.end());
+  return d2[d2.size() / 2] / 0.6745 / std::sqrt(6.0);
+}
+
 void checkOptions(const IdentificationOptions& o) {
   const double positive[] = {o.reversalThreshold_deg, o.saturationBand_deg, o.gridSpacing_deg, o.fitWindow_spacings,
                              o.minLoopAreaStandardErrors};
@@ -319,6 +329,7 @@ SuitJointIdentification SuitJointIdentification::fromRecording(const Dynamometer
   }
   id.measured_ = averagedCurves(rec, id.legs_, node_rad, o.fitWindow_spacings * h);
   id.coverage_ = triangleCoverage(id.legs_, m, M, h);
+  id.angleNoise_rad_ = secondDifferenceNoise(rec.angle_rad);
   return id;
 }
 

@@ -135,6 +135,9 @@ TEST_CASE("The identified elbow reproduces its own input's reversal curves") {
   const RecordingReplay replay = RecordingReplay::run(model, asRecording(r), id.initialBranch());
   CHECK(replay.rms_Nm == Approx(kNoise.torqueSigma_Nm).epsilon(0.10));
   CHECK(id.branchNoise_Nm() == Approx(kNoise.torqueSigma_Nm).epsilon(0.10));
+  // The angle noise from 4557 second differences: a median's relative standard error is about
+  // 1.25 / sqrt(N) = 2 % (more with neighbouring differences correlated): 10 %.
+  CHECK(id.angleNoise_rad() * kDegPerRad == Approx(kNoise.angleSigma_deg).epsilon(0.10));
 }
 
 TEST_CASE("Data with only a major loop give the generated family of the extracted loop") {

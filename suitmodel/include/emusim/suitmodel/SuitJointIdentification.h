@@ -72,6 +72,10 @@ public:
   double loopArea_J() const { return area_J_; }
   double loopAreaStandardError_J() const { return areaSe_J_; }
   double branchNoise_Nm() const { return noise_Nm_; }  // RMS residual of the branch samples
+  // Angle noise estimated from the second differences of the recorded angle (median absolute
+  // value / 0.6745 / sqrt(6): robust to the few large ones at the reversals). The range ends
+  // are extreme samples, biased outward by a few times this.
+  double angleNoise_rad() const { return angleNoise_rad_; }
   // RMS torque residual of the reversal-curve samples about the fitted family (0 if none).
   double reversalCurveFitRms_Nm() const { return forcRms_Nm_; }
   // Where the recording starts: rising first -> Ascending (came up from the minimum).
@@ -84,7 +88,7 @@ private:
   RecordingLegs legs_;
   std::vector<MeasuredReversalCurve> measured_;
   TriangleCoverage coverage_;
-  double exponent_ = 2, area_J_ = 0, areaSe_J_ = 0, noise_Nm_ = 0, forcRms_Nm_ = 0;
+  double exponent_ = 2, area_J_ = 0, areaSe_J_ = 0, noise_Nm_ = 0, forcRms_Nm_ = 0, angleNoise_rad_ = 0;
   InitialBranch initial_ = InitialBranch::Ascending;
 };
 
