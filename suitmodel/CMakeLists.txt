@@ -6,6 +6,7 @@ emusim_add_library(suitmodel
     src/DynamometerRecording.cpp
     src/EverettSurface.cpp
     src/IdentificationReport.cpp
+    src/IdentifiedSuitFile.cpp
     src/MajorLoop.cpp
     src/MajorLoopFile.cpp
     src/MonotoneCubic.cpp

@@ -7,6 +7,8 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/suitmodel/IdentificationReport.h"
+#include "emusim/suitmodel/IdentifiedSuitFile.h"
+#include "emusim/suitmodel/MajorLoop.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/suitmodel/SuitJointIdentification.h"
 
@@ -42,9 +44,13 @@ const char* kUsage =
     "  NAME_measured_curves.csv  the measured reversal curves averaged onto the grid (inspection)\n"
     "  report.md, report.csv     errors of the replayed model, coverage of the Preisach triangle\n"
     "  NAME_identification.png   data vs model, and the Everett surface (matplotlib)\n"
+    "  suit.csv                  when NAME is a joint of the suit file (--suit; e.g. elbow): that suit\n"
+    "                            with NAME's rows (both sides) on the identified files and copies of its\n"
+    "                            other loops, for inverse_dynamics --suit-joints DIR/suit.csv\n"
     "\n"
     "Options:\n"
     "  --joint NAME               name of the joint in file names and reports (default joint)\n"
+    "  --suit FILE                the suit file DIR/suit.csv is based on (default models/emu/suit.csv)\n"
     "  --reversal-threshold DEG   a reversal is declared once the angle has come back this far\n"
     "                             from its running extreme (default 2; above the angle noise)\n"
     "  --saturation-band DEG      turning points this close to the lowest/highest angle count as\n"
@@ -70,7 +76,7 @@ std::map<std::string, std::string> parseOptions(int argc, char** argv) {
       opt[a] = "1";
       continue;
     }
-    static const char* known[] = {"--data", "--output", "--joint", "--reversal-threshold", "--saturation-band",
+    static const char* known[] = {"--data", "--output", "--joint", "--suit", "--reversal-threshold", "--saturation-band",
                                   "--grid-spacing"};
     bool ok = false;
     for (const char* k : known) ok = ok || a == k;
@@ -236,6 +242,9 @@ int run(int argc, char** argv) {
   emusim::writeFileAtomically(out.file(joint + "_replay.csv"), replayText(rec, report.replay));
   emusim::writeFileAtomically(out.file("report.md"), report.markdown());
   emusim::writeFileAtomically(out.file("report.csv"), report.csv());
+  const std::string suitFile = opt.count("--suit") ? opt["--suit"] : emusim::modelFile("emu/suit.csv");
+  const bool suitWritten = emusim::writeSuitFileWithIdentifiedJoint(suitFile, joint, report.majorLoopFile,
+                                                                    report.reversalCurveFile, out.path().string());
   if (!opt.count("--no-figure")) drawFigure(out.path().string(), joint);
   out.commit();
   std::cout << joint << ": " << report.modelSummary() << "\n"
@@ -245,7 +254,9 @@ int run(int argc, char** argv) {
             << "  Preisach triangle: " << 100 * id.coverage().measuredFraction << " % measured, "
             << 100 * id.coverage().interpolatedFraction << " % interpolated, " << 100 * id.coverage().extrapolatedFraction
             << " % extrapolated\n"
-            << "  written to " << opt["--output"] << "/\n";
+            << "  written to " << opt["--output"] << "/\n"
+            << (suitWritten ? "  suit file with this joint: " + opt["--output"] + "/suit.csv (inverse_dynamics --suit-joints)\n"
+                            : "  no suit.csv: '" + joint + "' is no joint of " + suitFile + "\n");
   return 0;
 }
 

@@ -46,3 +46,11 @@ if(TARGET emusim_task AND TARGET inverse_dynamics)
             $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/inverse_dynamics_suit)
 endif()
+
+# The README's worked example: identify a suit joint from the shipped dynamometer sample, then
+# the suit's cost of the shipped sample motion with it.
+if(TARGET identify_suit_joint AND TARGET inverse_dynamics)
+  add_test(NAME examples.suit_cost_worked_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suit_cost_worked_example_test.sh $<TARGET_FILE:identify_suit_joint>
+            $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/suit_cost_worked_example)
+endif()

@@ -23,6 +23,11 @@ for f in elbow_major_loop.csv elbow_reversal_curves.csv elbow_measured_curves.cs
   [[ -s "$dir/elbow/$f" ]] || fail "sample run: $f missing or empty"
 done
 grep -q "8 measured reversal curves" "$dir/stdout" || fail "stdout: $(cat "$dir/stdout")"
+# A joint of the shipped suit: DIR/suit.csv names the identified files for both elbows and
+# copies of the other loops (the suit reads back: the tool checks it; here its rows).
+[[ $(grep -c '^[rl]_elbow,.*,elbow_major_loop.csv,.*,elbow_reversal_curves.csv$' "$dir/elbow/suit.csv") == 2 ]] || fail "suit.csv: elbow rows"
+for f in shoulder.csv knee.csv ankle.csv; do cmp -s "$dir/elbow/$f" "$src/models/emu/$f" || fail "suit.csv: $f not a copy of the shipped loop"; done
+grep -q "suit file with this joint: .*/suit.csv" "$dir/stdout" || fail "stdout does not name suit.csv"
 value() { awk -F, -v q="$1" '$1 == q { print $2 }' "$2"; }
 # Replayed on its own data the model's error is the noise: sigma 0.15 N m within 10 % (see
 # identification_test.cpp for the reason of the bound).
@@ -46,6 +51,8 @@ grep -q "no interior reversal curves in the data: the model is the generated fam
 grep -q "generated family" "$dir/major/report.md" || fail "major-loop report.md"
 [[ "$(value measured_reversal_curves "$dir/major/report.csv")" == 0 ]] || fail "major-loop report.csv"
 [[ ! -e "$dir/major/joint_identification.png" ]] || fail "--no-figure drew a figure"
+# 'joint' is no joint of the shipped suit: no suit.csv, and stdout says so.
+[[ ! -e "$dir/major/suit.csv" ]] && grep -q "no suit.csv: 'joint' is no joint of" "$dir/stdout" || fail "major-loop run wrote or did not explain suit.csv"
 # Existing folder: the files are replaced, other files stay.
 touch "$dir/major/keep.txt"
 "$tool" --data "$dir/major.csv" --output "$dir/major" --no-figure > /dev/null || fail "rerun into an existing folder"
