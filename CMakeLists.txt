@@ -35,6 +35,9 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/tasks/CMakeLists.txt)
   add_subdirectory(tasks)
 endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/sweep/CMakeLists.txt)
+  add_subdirectory(sweep)
+endif()
 
 # Umbrella target: emusim::emusim links every library of the suite.
 add_library(emusim INTERFACE)

@@ -14,19 +14,27 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadParameters& paramete
     if (!(p_.size_m[i] > 0) || !std::isfinite(p_.size_m[i])) throw Error("payload task: payload box sizes must be > 0 m");
   if (!(p_.inertiaScale > 0) || !std::isfinite(p_.inertiaScale))
     throw Error("payload task: the payload inertia scale must be > 0");
+  if (!std::isfinite(p_.graspOffsetX_m) || !std::isfinite(p_.graspOffsetY_m))
+    throw Error("payload task: the grasp offset must be finite");
 }
 
 void PayloadTranslationTask::addToScene(SceneBuilder& scene) const {
   const char* hands[2] = {"r_hand", "l_hand"};
   const SimTK::Vec3 end = p_.path.displacement_G(p_.path.duration_s());
-  for (const char* hand : hands)
-    scene.requireReach(hand, scene.massCenter_G(hand) + end, std::string("at its end the ") + hand + " target");
+  const SimTK::Vec3 offset(p_.graspOffsetX_m, p_.graspOffsetY_m, 0);  // 0: every sum below is unchanged
+  for (const char* hand : hands) {
+    if (offset.norm() > 0)
+      scene.requireReach(hand, scene.massCenter_G(hand) + offset, std::string("at the start the ") + hand + " grasp point");
+    scene.requireReach(hand, scene.massCenter_G(hand) + offset + end, std::string("at its end the ") + hand + " target");
+  }
   const SimTK::Vec3 half = p_.size_m / 2;
   const SimTK::Vec3 p_GP0 = (scene.massCenter_G("r_hand") + scene.massCenter_G("l_hand")) / 2 + SimTK::Vec3(half[0], 0, 0);
   SimTK::Inertia inertia = p_.mass_kg * SimTK::UnitInertia::brick(half);
   inertia *= p_.inertiaScale;
   SimTK::Body::Rigid box(SimTK::MassProperties(p_.mass_kg, SimTK::Vec3(0), inertia));
-  SimTK::MobilizedBody::Free payload(scene.updMatter().updGround(), SimTK::Transform(p_GP0), box, SimTK::Transform());
+  // The payload sits `offset` away from where the hands would grasp it now; each grasp is taken
+  // as if it were at p_GP0, so the weld pulls the hand to its point on the placed payload.
+  SimTK::MobilizedBody::Free payload(scene.updMatter().updGround(), SimTK::Transform(p_GP0 + offset), box, SimTK::Transform());
   SimTK::Motion::Custom(payload, new PathMotion(p_.path));
   for (const char* hand : hands) scene.grasp(hand, payload, SimTK::Transform(p_GP0), SceneBuilder::GraspKind::Weld);
   if (scene.condition().lowerBody == LowerBody::Rigid)

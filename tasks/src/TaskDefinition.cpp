@@ -60,10 +60,14 @@ PayloadParameters payloadParameters(const TaskFile& f) {
   f.validate(with({{"payload_mass", "kg", true, P},     {"payload_size_x", "m", true, P},   {"payload_size_y", "m", true, P},
                    {"payload_size_z", "m", true, P},    {"path_waypoints", "-", false},  {"path_distance", "m", false},
                    {"path_duration", "s", false, P},    {"path_direction_x", "1", false}, {"path_direction_y", "1", false},
-                   {"path_direction_z", "1", false}}));
+                   {"path_direction_z", "1", false}, {"payload_inertia_scale", "1", false, P},
+                   {"grasp_offset_x", "m", false},   {"grasp_offset_y", "m", false}}));
   PayloadParameters p;
   p.mass_kg = f.number("payload_mass");
   p.size_m = vec(f, "payload_size");
+  p.inertiaScale = f.number("payload_inertia_scale", 1.0);
+  p.graspOffsetX_m = f.number("grasp_offset_x", 0.0);
+  p.graspOffsetY_m = f.number("grasp_offset_y", 0.0);
   if (f.has("path_waypoints")) {
     p.path = PayloadPath::fromWaypointFile(f.filePath("path_waypoints"));
   } else {

@@ -18,6 +18,11 @@ struct PayloadParameters {
   // Thesis eq. 3.16: 0.25 m in 10 s, sinusoidal velocity, pulled straight toward the astronaut
   // (-x, posterior) in the horizontal plane ("0 deg with respect to inertial space").
   PayloadPath path = PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1, 0, 0), 0.25, 10.0);
+  // Where the hands grasp the payload, relative to where they are in the initial posture, in the
+  // sagittal plane (Ground x anterior, y superior, m). 0: the thesis's grasp. Otherwise the payload
+  // is placed so that its grasp points are that far from the hands, and the scene's assembly
+  // moves the arms (and, compliant, the body) onto them; a point out of reach is an error.
+  double graspOffsetX_m = 0.0, graspOffsetY_m = 0.0;
 
   // From a payload_translation task file (TaskDefinition.h); errors name the file, line, value.
   static PayloadParameters fromTaskFile(const std::string& path);
@@ -25,13 +30,14 @@ struct PayloadParameters {
 
 class PayloadTranslationTask : public Task {
 public:
-  // Throws emusim::Error for a non-positive mass, size or inertia scale.
+  // Throws emusim::Error for a non-positive mass, size or inertia scale, a non-finite grasp offset.
   explicit PayloadTranslationTask(const PayloadParameters& parameters, std::string name = "spartan_payload");
 
   std::string name() const override { return name_; }
   double duration_s() const override { return p_.path.duration_s(); }
   // Payload box in front of the astronaut (+x), near face through the hands; both hands welded;
-  // the path prescribed; reach checked at the path's end; the payload's centre reported.
+  // the path prescribed; reach checked at the grasp points at the start and the path's end; the
+  // payload's centre reported.
   void addToScene(SceneBuilder& scene) const override;
   const PayloadParameters& parameters() const { return p_; }
 

@@ -31,4 +31,13 @@ struct TaskRun {
 std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, bool replay = false,
                               const std::function<void(std::size_t, const TaskRun&)>& onDone = {});
 
+// The pool under runTasks, for callers that record failures instead of stopping (a sweep): it
+// keeps no results and throws for no job. onDone(index, run) receives each finished job's run
+// (it may move from it) and onFailed(index, one-line message) each job that threw (onDone
+// throwing counts as the job's failure); both serialized. longestFirst: as runTasks; false runs
+// the jobs in input order (a sweep finishes its runs one after another).
+void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
+                 const std::function<void(std::size_t, TaskRun&)>& onDone,
+                 const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst = true);
+
 }  // namespace emusim

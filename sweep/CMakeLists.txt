@@ -1,0 +1,21 @@
+# emusim::sweep: sweep files (what varies over a base task file), their expansion into runs, the
+# local engine (every run through the task batch's pool, one folder per run, resumable) and the
+# tidy CSV collected from the run folders; on top of emusim::tasks.
+emusim_add_library(sweep
+  SOURCES
+    src/SweepCollect.cpp
+    src/SweepFile.cpp
+    src/SweepManifest.cpp
+    src/SweepParameter.cpp
+    src/SweepPlan.cpp
+    src/SweepPrepare.cpp
+    src/SweepRunFolder.cpp
+    src/SweepRunner.cpp
+    src/SweepText.cpp
+  DEPENDS emusim::tasks)
+
+# The library target is emusim_sweep (emusim_add_library's naming), so the program's target has
+# another name and only its file is called emusim_sweep.
+emusim_add_tool(emusim_sweep_tool SOURCES tools/emusim_sweep.cpp DEPENDS emusim::sweep)
+set_target_properties(emusim_sweep_tool PROPERTIES OUTPUT_NAME emusim_sweep)
+install(FILES tools/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

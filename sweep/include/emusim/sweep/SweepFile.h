@@ -1,0 +1,48 @@
+#pragma once
+// A sweep file (models/sweeps/*.csv): CSV `parameter,value,unit,source` like a task file, one
+// item a row, every row with its unit ("-" for text) and its source or reason (not empty).
+//   task,NAME_OR_PATH,-,...          the base task file: a shipped name (spartan_payload) or a
+//                                    path (relative to the sweep file's folder). Required.
+//   conditions,C1 C2 ...,-,...       optional; default: the task file's conditions
+//   record_interval,S,s,...          optional recording interval in (0, 0.01]; default 0.01
+//   grid:NAME,VALUES,UNIT,...        one axis of a grid; several grid rows: Cartesian product,
+//                                    the first row varying slowest
+//   list:NAME,VALUES,UNIT,...        explicit points: every list row has the same number of
+//                                    values and run k takes the k-th of each; with grid rows,
+//                                    the list points are the outermost axis of the product
+//   perturb:NAME,X,%,...             one-at-a-time: a baseline run, then per perturb row (in file
+//                                    order) NAME at (1 - X/100) and (1 + X/100) times its base
+//                                    value, everything else at base. Not mixed with grid/list.
+// VALUES: numbers separated by spaces ("0.1 0.2 0.5") or a range START:STEP:STOP (STOP
+// included; (STOP-START)/STEP a whole number >= 0). UNIT is the parameter's (SweepParameter.h).
+// Every value must lie in its parameter's physical range; a parameter is varied by one row only.
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+struct SweepAxis {
+  std::string parameter;
+  std::vector<double> values;  // grid/list values; perturb: one value, the percentage
+  int line = 0;
+};
+
+struct SweepDefinition {
+  std::string file;      // the sweep file
+  std::string taskFile;  // the base task file, resolved
+  std::vector<std::string> conditions;
+  double recordInterval_s = 0.01;
+  std::vector<SweepAxis> grid, lists, perturbations;
+  bool oneAtATime() const { return !perturbations.empty(); }
+};
+
+// Reads and checks a sweep file and its base task file. Throws emusim::Error naming the file,
+// line and value: unknown item or parameter, wrong or missing unit, empty source, empty grid,
+// bad range, value outside the physical range, repeated row, lists of unequal lengths, grid and
+// perturb rows mixed, no varied row.
+SweepDefinition readSweepFile(const std::string& path);
+
+// The values of a VALUES field (see above); throws emusim::Error (message without location).
+std::vector<double> parseSweepValues(const std::string& text);
+
+}  // namespace emusim

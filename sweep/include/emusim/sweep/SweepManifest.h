@@ -1,0 +1,48 @@
+#pragma once
+// A prepared sweep folder DIR (emusim_sweep --prepare):
+//   DIR/sweep_file.csv   the sweep file as given (a rerun must give the same one)
+//   DIR/base_task.csv    the base task file as it was
+//   DIR/setup.csv        conditions and recording interval of every run
+//   DIR/manifest.csv     run_id[,group,change],<one column per varied parameter>: the runs
+//   DIR/tasks/<id>.csv   each run's task file (the base with the run's task-file values)
+//   DIR/runs/<id>/       written by the runs (SweepRunFolder.h)
+// The values are written as the shortest text that reads back exactly; the runs use the values
+// as read back from the manifest, so any engine that reads it runs the same runs.
+#include "emusim/sweep/SweepPlan.h"
+
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+struct SweepManifest {
+  std::vector<std::string> parameters;
+  bool oneAtATime = false;
+  std::vector<SweepRun> runs;
+  std::vector<std::string> conditions;
+  double recordInterval_s = 0.01;
+
+  // The prefix columns every collected row starts with: run_id[,group,change],<parameters>.
+  std::vector<std::string> prefixHeader() const;
+  std::vector<std::string> prefix(const SweepRun& run) const;
+  std::string manifestCsv() const;
+  std::string setupCsv(const std::string& taskFile) const;
+  // Reads DIR/manifest.csv and DIR/setup.csv; throws emusim::Error if DIR is not a prepared sweep.
+  static SweepManifest read(const std::string& dir);
+};
+
+struct PreparedSweep {
+  SweepManifest manifest;
+  bool existed = false;  // DIR was prepared before from the same sweep file
+};
+
+// Validates and expands the sweep file and writes DIR whole (built in DIR.tmp-PID, renamed), or,
+// if DIR was prepared from the same sweep file, base task and expansion, leaves it as it is.
+// Throws emusim::Error, DIR unchanged, for an invalid sweep, a run task file that does not load,
+// or a DIR prepared from something else (or not a sweep folder).
+PreparedSweep prepareSweep(const std::string& sweepFile, const std::string& dir);
+
+// Whether runs/<id> holds a complete, successful run (its marker says ok).
+bool runComplete(const std::string& dir, const std::string& id);
+
+}  // namespace emusim

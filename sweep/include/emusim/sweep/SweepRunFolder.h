@@ -1,0 +1,35 @@
+#pragma once
+// One run's folder DIR/runs/<id>/, written whole (built in runs/<id>.tmp-PID, renamed):
+//   values.csv          parameter,value,unit: the run's varied values
+//   <condition>/        the condition's result files (StudyFiles.h writeConditionFiles)
+//   summary.csv         condition,status,error,coordinate,work_J,positive_work_J,
+//                       negative_work_J,max_torque_Nm,min_torque_Nm,torque_range_Nm,suit_work_J
+//                       (a failed condition: one row, status failed, its one-line error)
+//   headline.csv        figure,value: the payload study's headline figures (headlineFigures)
+//   findings.csv        finding,holds,thesis: the study's findings (evaluateFindings)
+//                       (these two for payload_translation runs whose conditions all ran)
+//   DONE                the marker, written last: "ok" or "failed: <first condition's error>"
+#include "emusim/sweep/SweepManifest.h"
+#include "emusim/tasks/TaskResult.h"
+
+#include <string>
+#include <vector>
+
+namespace emusim {
+
+struct SweepConditionRun {
+  std::string condition;
+  bool ok = false;
+  std::string error;  // one line
+  TaskResult result;  // when ok
+};
+
+// Writes the run's folder, replacing an earlier (failed or partial) one. studyFigures: also the
+// headline and findings files. Throws emusim::Error if a file cannot be written.
+void writeRunFolder(const std::string& dir, const SweepManifest& manifest, const SweepRun& run,
+                    const std::vector<SweepConditionRun>& conditions, bool studyFigures);
+
+// summary.csv's text for the conditions (the rows the collected sweep.csv is made of).
+std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions);
+
+}  // namespace emusim

@@ -1,0 +1,23 @@
+#pragma once
+// Runs runs [first, last] of a prepared sweep folder (SweepManifest.h) on a pool of threads:
+// every (run, condition) is one job of runTaskJobs (TaskBatch.h), in run order, each run's
+// folder written as soon as its last condition is done. Complete runs are skipped; a failed run
+// (or one that never finished) is run again. A failing condition is recorded in its run's folder
+// and the sweep goes on.
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace emusim {
+
+struct SweepRunStats {
+  std::size_t selected = 0, skipped = 0, ran = 0, failed = 0;
+  double wall_s = 0;
+};
+
+// `onRun(id, marker line)` (may be empty) is called, serialized, as each run's folder is written.
+// Throws emusim::Error for a folder that is not prepared or a range outside its runs.
+SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
+                           const std::function<void(const std::string&, const std::string&)>& onRun = {});
+
+}  // namespace emusim

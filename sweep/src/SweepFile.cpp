@@ -1,0 +1,192 @@
+#include "emusim/sweep/SweepFile.h"
+
+#include "emusim/foundation/CsvTable.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/sweep/SweepParameter.h"
+#include "emusim/tasks/TaskCondition.h"
+#include "emusim/tasks/TaskDefinition.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace emusim {
+namespace {
+
+constexpr std::size_t kMaxValues = 100000;
+
+double parseNumber(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0' || !std::isfinite(v)) throw Error("'" + printable(text) + "' is not a finite number");
+  return v;
+}
+
+// A range's k-th value, rounded to 12 significant digits so that 0.1 steps give 0.3, not
+// 0.30000000000000004 (the values are written to the manifest and the CSV as they are).
+double rangeValue(double start, double step, std::size_t k) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", start + static_cast<double>(k) * step);
+  return std::strtod(b, nullptr);
+}
+
+std::vector<double> parseRange(const std::string& text) {
+  std::vector<double> abc;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ':');) abc.push_back(parseNumber(part));
+  if (abc.size() != 3 || text.back() == ':') throw Error("range '" + printable(text) + "' is not START:STEP:STOP");
+  const double span = abc[2] - abc[0], steps = abc[1] != 0 ? span / abc[1] : -1;
+  if (span == 0) return {abc[0]};
+  const double whole = std::round(steps);
+  if (!(steps > 0) || std::abs(steps - whole) > 1e-9 * std::max(1.0, whole) || whole >= kMaxValues)
+    throw Error("range '" + printable(text) + "': (STOP - START) / STEP must be a whole number >= 0 and below 100000");
+  std::vector<double> v;
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(whole); ++k) v.push_back(rangeValue(abc[0], abc[1], k));
+  v.back() = abc[2];
+  return v;
+}
+
+std::string resolveTask(const std::string& name, const std::string& sweepFile) {
+  if (name.find('/') == std::string::npos && name.find(".csv") == std::string::npos)
+    return modelFile("tasks/" + name + ".csv");
+  const std::filesystem::path p(name);
+  if (p.is_absolute()) return name;
+  return (std::filesystem::path(sweepFile).parent_path() / p).lexically_normal().string();
+}
+
+struct Row {
+  std::string name, value, unit, source;
+  int line;
+  std::string at;  // "FILE:LINE: 'NAME' = 'VALUE'"
+};
+
+void requireUnit(const Row& r, const std::string& unit) {
+  if (r.unit != unit) throw Error(r.at + ": unit must be '" + unit + "', found '" + printable(r.unit) + "'");
+}
+
+void checkRange(const Row& r, const SweepParameter& p, const std::vector<double>& values) {
+  for (double v : values)
+    if (!(v >= p.min && v <= p.max)) {
+      char b[160];
+      std::snprintf(b, sizeof b, ": value %.12g %s is outside the physical range [%.12g, %.12g]", v, p.unit, p.min, p.max);
+      throw Error(r.at + b);
+    }
+}
+
+void addVaried(SweepDefinition& d, const Row& r) {
+  const std::size_t colon = r.name.find(':');
+  const std::string kind = r.name.substr(0, colon), name = r.name.substr(colon + 1);
+  const SweepParameter* p = nullptr;
+  try {
+    p = &sweepParameter(name);
+  } catch (const Error& e) {
+    throw Error(r.at + ": " + e.what());
+  }
+  SweepAxis axis{name, {}, r.line};
+  try {
+    axis.values = kind == "perturb" ? std::vector<double>{parseNumber(r.value)} : parseSweepValues(r.value);
+  } catch (const Error& e) {
+    throw Error(r.at + ": " + e.what());
+  }
+  if (kind == "perturb") {
+    requireUnit(r, "%");
+    if (!(axis.values[0] > 0 && axis.values[0] < 100)) throw Error(r.at + ": a perturbation must be in (0, 100) %");
+    d.perturbations.push_back(axis);
+    return;
+  }
+  requireUnit(r, p->unit);
+  checkRange(r, *p, axis.values);
+  (kind == "grid" ? d.grid : d.lists).push_back(axis);
+}
+
+void addRow(SweepDefinition& d, const Row& r) {
+  if (r.source.empty()) throw Error(r.at + ": the source (or reason) column is empty");
+  const std::size_t colon = r.name.find(':');
+  const std::string kind = colon == std::string::npos ? r.name : r.name.substr(0, colon);
+  if (kind == "grid" || kind == "list" || kind == "perturb") return addVaried(d, r);
+  if (colon != std::string::npos) throw Error(r.at + ": unknown row kind '" + printable(kind) + "' (grid, list, perturb)");
+  if (r.name == "task") {
+    requireUnit(r, "-");
+    d.taskFile = resolveTask(r.value, d.file);
+  } else if (r.name == "conditions") {
+    requireUnit(r, "-");
+    std::stringstream in(r.value);
+    for (std::string c; in >> c;) {
+      try {
+        TaskCondition::fromName(c);
+      } catch (const Error& e) {
+        throw Error(r.at + ": " + e.what());
+      }
+      for (const std::string& earlier : d.conditions)
+        if (earlier == c) throw Error(r.at + ": condition '" + c + "' is given twice");
+      d.conditions.push_back(c);
+    }
+    if (d.conditions.empty()) throw Error(r.at + ": no condition");
+  } else if (r.name == "record_interval") {
+    requireUnit(r, "s");
+    try {
+      d.recordInterval_s = parseNumber(r.value);
+    } catch (const Error& e) {
+      throw Error(r.at + ": " + e.what());
+    }
+    if (!(d.recordInterval_s > 0 && d.recordInterval_s <= 0.01)) throw Error(r.at + ": must be in (0, 0.01] s");
+  } else {
+    throw Error(r.at + ": unknown item (task, conditions, record_interval, grid:NAME, list:NAME, perturb:NAME)");
+  }
+}
+
+void checkWhole(const SweepDefinition& d) {
+  if (d.taskFile.empty()) throw Error(d.file + ": no 'task' row (the base task file)");
+  if (d.grid.empty() && d.lists.empty() && d.perturbations.empty()) throw Error(d.file + ": nothing varies (no grid, list or perturb row)");
+  if (d.oneAtATime() && (!d.grid.empty() || !d.lists.empty()))
+    throw Error(d.file + ":" + std::to_string(d.perturbations[0].line) + ": perturb rows cannot be mixed with grid or list rows");
+  for (const SweepAxis& a : d.lists)
+    if (a.values.size() != d.lists[0].values.size())
+      throw Error(d.file + ":" + std::to_string(a.line) + ": list '" + a.parameter + "' has " + std::to_string(a.values.size()) +
+                  " values, the first list " + std::to_string(d.lists[0].values.size()));
+}
+
+}  // namespace
+
+std::vector<double> parseSweepValues(const std::string& text) {
+  if (text.find(':') != std::string::npos) return parseRange(text);
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string item; in >> item;) v.push_back(parseNumber(item));
+  if (v.empty()) throw Error("no values (an empty grid)");
+  if (v.size() > kMaxValues) throw Error("more than 100000 values");
+  return v;
+}
+
+SweepDefinition readSweepFile(const std::string& path) {
+  const CsvTable t = CsvTable::readFile(path);
+  const auto names = t.textColumn("parameter"), values = t.textColumn("value"), units = t.textColumn("unit"),
+             sources = t.textColumn("source");
+  SweepDefinition d;
+  d.file = path;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < t.rowCount(); ++i) {
+    const int line = static_cast<int>(t.lineOfRow(i));
+    const Row r{names[i], values[i], units[i], sources[i], line,
+                path + ":" + std::to_string(line) + ": '" + printable(names[i]) + "' = '" + printable(values[i]) + "'"};
+    const std::size_t colon = r.name.find(':');
+    if (!seen.insert(colon == std::string::npos ? r.name : r.name.substr(colon + 1)).second)
+      throw Error(r.at + ": given twice (each item and parameter one row)");
+    addRow(d, r);
+  }
+  checkWhole(d);
+  const TaskDefinition task = loadTaskFile(d.taskFile);  // the base task itself must be valid
+  if (d.conditions.empty()) d.conditions = task.conditions;
+  for (const std::vector<SweepAxis>* rows : {&d.grid, &d.lists, &d.perturbations})
+    for (const SweepAxis& a : *rows)
+      if (sweepParameter(a.parameter).target == SweepParameter::Target::TaskFile && task.type != "payload_translation")
+        throw Error(path + ":" + std::to_string(a.line) + ": '" + a.parameter + "' is a payload_translation parameter; the base task is a " + task.type);
+  return d;
+}
+
+}  // namespace emusim

@@ -1,0 +1,122 @@
+#include "emusim/sweep/SweepRunFolder.h"
+
+#include "SweepText.h"
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/sweep/SweepParameter.h"
+#include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/SensitivityStudy.h"
+#include "emusim/tasks/StudyFiles.h"
+#include "emusim/tasks/TaskWork.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <thread>
+#include <sstream>
+
+namespace emusim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The suit's work on one coordinate: the final work of the suit joints driven by it (J).
+double suitWork_J(const TaskResult& r, const std::string& coordinate) {
+  double sum = 0;
+  for (std::size_t j = 0; j < r.suitJointCoordinates.size(); ++j)
+    if (r.suitJointCoordinates[j] == coordinate && !r.suitJointWork_J.empty()) sum += r.suitJointWork_J.back()[j];
+  return sum;
+}
+
+std::string conditionRows(const TaskResult& r) {
+  std::string s;
+  for (std::size_t i = 0; i < r.coordinates.size(); ++i) {
+    const JointWork w = coordinateWork(r, i);
+    double lo = r.jointTorque_Nm.front()[i], hi = lo;
+    for (const auto& frame : r.jointTorque_Nm) {
+      lo = std::min(lo, frame[i]);
+      hi = std::max(hi, frame[i]);
+    }
+    std::vector<std::string> row{r.condition, "ok", "", r.coordinates[i]};
+    for (double v : {w.work_J, w.positiveWork_J, w.negativeWork_J, hi, lo, hi - lo, suitWork_J(r, r.coordinates[i])}) {
+      checkResultFinite(v, "sweep summary of " + r.condition + " " + r.coordinates[i]);
+      row.push_back(formatFullPrecision(v));
+    }
+    s += csvRow(row);
+  }
+  return s;
+}
+
+// The headline figures' text; `findingsCsv` gets the findings' (empty: none for these conditions).
+std::string studyFiles(const std::vector<SweepConditionRun>& conditions, std::string& findingsCsv) {
+  std::vector<ConditionOutcome> outcomes;
+  for (const SweepConditionRun& c : conditions) {
+    const TaskCondition tc = TaskCondition::fromName(c.condition);
+    outcomes.push_back(makeConditionOutcome(c.result, tc.lowerBodyName(), tc.suitName()));
+  }
+  std::string headline = "figure,value\n";
+  for (const auto& [name, value] : headlineFigures(outcomes)) headline += csvRow({name, formatFullPrecision(value)});
+  findingsCsv.clear();
+  for (const Finding& f : evaluateFindings(outcomes))
+    findingsCsv += csvRow({std::to_string(f.number), f.holds ? "1" : "0", oneLine(f.thesis)});
+  if (!findingsCsv.empty()) findingsCsv = "finding,holds,thesis\n" + findingsCsv;
+  return headline;
+}
+
+void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
+               const std::vector<SweepConditionRun>& conditions, bool studyFigures) {
+  std::string values = "parameter,value,unit\n";
+  for (std::size_t p = 0; p < m.parameters.size(); ++p)
+    values += csvRow({m.parameters[p], shortNumberText(run.values[p]), sweepParameter(m.parameters[p]).unit});
+  writeFileAtomically((tmp / "values.csv").string(), values);
+  std::string failure;
+  for (const SweepConditionRun& c : conditions) {
+    if (!c.ok) {
+      if (failure.empty()) failure = c.condition + ": " + c.error;
+      continue;
+    }
+    fs::create_directory(tmp / c.condition);
+    writeConditionFiles(c.result, (tmp / c.condition).string());
+  }
+  writeFileAtomically((tmp / "summary.csv").string(), runSummaryCsv(conditions));
+  if (studyFigures && failure.empty()) {
+    std::string findings;
+    writeFileAtomically((tmp / "headline.csv").string(), studyFiles(conditions, findings));
+    if (!findings.empty()) writeFileAtomically((tmp / "findings.csv").string(), findings);
+  }
+  writeFileAtomically((tmp / "DONE").string(), failure.empty() ? "ok\n" : "failed: " + oneLine(failure) + "\n");
+}
+
+}  // namespace
+
+std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions) {
+  std::string s = "condition,status,error,coordinate,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,"
+                  "torque_range_Nm,suit_work_J\n";
+  for (const SweepConditionRun& c : conditions)
+    s += c.ok ? conditionRows(c.result) : csvRow({c.condition, "failed", oneLine(c.error), "", "", "", "", "", "", "", ""});
+  return s;
+}
+
+void writeRunFolder(const std::string& dir, const SweepManifest& m, const SweepRun& run,
+                    const std::vector<SweepConditionRun>& conditions, bool studyFigures) {
+  const fs::path target = fs::path(dir) / "runs" / run.id;
+  std::ostringstream tid;
+  tid << std::this_thread::get_id();
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid()) + "-" + tid.str();
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  try {
+    writeInto(tmp, m, run, conditions, studyFigures);
+    fs::remove_all(target, ec);
+    fs::rename(tmp, target);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+}  // namespace emusim

@@ -1,0 +1,102 @@
+#include "emusim/sweep/SweepRunner.h"
+
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/sweep/SweepManifest.h"
+#include "emusim/sweep/SweepParameter.h"
+#include "emusim/sweep/SweepRunFolder.h"
+#include "emusim/tasks/TaskBatch.h"
+#include "emusim/tasks/TaskDefinition.h"
+
+#include <chrono>
+#include <map>
+
+namespace emusim {
+namespace {
+
+struct PendingRun {
+  std::size_t index = 0;  // into the manifest's runs
+  std::vector<SweepConditionRun> conditions;
+  std::size_t finished = 0;
+};
+
+TaskOptions runOptions(const SweepManifest& m, const SweepRun& run, const std::string& condition) {
+  TaskOptions o;
+  o.condition = TaskCondition::fromName(condition);
+  o.recordInterval_s = m.recordInterval_s;
+  for (std::size_t p = 0; p < m.parameters.size(); ++p) {
+    const SweepParameter& sp = sweepParameter(m.parameters[p]);
+    if (sp.target == SweepParameter::Target::Scaling) sp.applyTo(o.scaling, run.values[p]);
+  }
+  return o;
+}
+
+}  // namespace
+
+SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
+                           const std::function<void(const std::string&, const std::string&)>& onRun) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SweepManifest m = SweepManifest::read(dir);
+  if (first > last || last >= m.runs.size())
+    throw Error(dir + ": runs " + std::to_string(first) + "-" + std::to_string(last) + " are outside its runs 0-" +
+                std::to_string(m.runs.size() - 1));
+  SweepRunStats stats;
+  stats.selected = last - first + 1;
+  std::vector<PendingRun> pending;
+  std::vector<TaskJob> jobs;
+  std::vector<std::pair<std::size_t, std::size_t>> jobOf;  // job -> (pending run, condition)
+  bool payload = true;
+  for (std::size_t k = first; k <= last; ++k) {
+    if (runComplete(dir, m.runs[k].id)) {
+      ++stats.skipped;
+      continue;
+    }
+    const TaskDefinition def = loadTaskFile(dir + "/tasks/" + m.runs[k].id + ".csv");
+    payload = payload && def.type == "payload_translation";
+    PendingRun p;
+    p.index = k;
+    for (std::size_t c = 0; c < m.conditions.size(); ++c) {
+      p.conditions.push_back({m.conditions[c], false, "", {}});
+      jobs.push_back({def.task, runOptions(m, m.runs[k], m.conditions[c])});
+      jobOf.emplace_back(pending.size(), c);
+    }
+    pending.push_back(std::move(p));
+  }
+  std::string writeError;  // a folder that cannot be written stops the sweep (after the pool)
+  const auto finish = [&](std::size_t job) {
+    PendingRun& p = pending[jobOf[job].first];
+    if (++p.finished != p.conditions.size()) return;
+    const SweepRun& run = m.runs[p.index];
+    try {
+      writeRunFolder(dir, m, run, p.conditions, payload);
+    } catch (const std::exception& e) {
+      if (writeError.empty()) writeError = e.what();
+      return;
+    }
+    for (SweepConditionRun& c : p.conditions) c.result = TaskResult();  // the results are on disk now
+    const bool ok = runComplete(dir, run.id);
+    ++stats.ran;
+    stats.failed += !ok;
+    if (onRun) onRun(run.id, ok ? "ok" : "failed");
+  };
+  runTaskJobs(
+      jobs, threads, false,
+      [&](std::size_t j, TaskRun& r) {
+        SweepConditionRun& c = pending[jobOf[j].first].conditions[jobOf[j].second];
+        c.ok = true;
+        c.result = std::move(r.result);
+        finish(j);
+      },
+      [&](std::size_t j, const std::string& message) {
+        SweepConditionRun& c = pending[jobOf[j].first].conditions[jobOf[j].second];
+        c.ok = false;
+        c.error = oneLine(message);
+        finish(j);
+      },
+      false);
+  if (!writeError.empty()) throw Error(writeError);
+  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+}  // namespace emusim

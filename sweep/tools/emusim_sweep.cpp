@@ -1,0 +1,137 @@
+// emusim_sweep: runs a sweep file (sweep/include/emusim/sweep/SweepFile.h: a base task and what
+// varies) as many task runs, each in its own folder DIR/runs/<id>/, and collects them into one
+// tidy DIR/sweep.csv. The local engine is --prepare, then every run on --jobs threads, then
+// --collect; the three steps are also offered one by one for a cluster engine (a job array runs
+// --runs A-B on each node, then --collect).
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/ToolMain.h"
+#include "emusim/sweep/SweepCollect.h"
+#include "emusim/sweep/SweepManifest.h"
+#include "emusim/sweep/SweepRunner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+namespace {
+
+using emusim::UsageError;
+
+const char* kUsage =
+    "usage: emusim_sweep --sweep FILE --output DIR [--jobs N] [--engine local]   prepare, run every run, collect\n"
+    "       emusim_sweep --sweep FILE --output DIR --prepare                     validate, expand, write DIR; run nothing\n"
+    "       emusim_sweep --output DIR --runs A-B [--jobs N]                      run runs A..B of a prepared DIR\n"
+    "       emusim_sweep --collect DIR                                           DIR/sweep.csv from the run folders\n"
+    "  --sweep FILE   a sweep file (models/sweeps/*.csv), or the name of a shipped one (spartan_workspace_map)\n"
+    "  --output DIR   the sweep folder; rerunning the same sweep skips complete runs and redoes the others\n"
+    "  --jobs N       threads (default: all cores)\n"
+    "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n";
+
+struct Arguments {
+  std::string sweep, output, collect, engine = "local";
+  bool prepare = false, haveRuns = false;
+  std::size_t first = 0, last = 0;
+  int jobs = std::max(1u, std::thread::hardware_concurrency());
+};
+
+std::size_t index(const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || *end || text[0] == '-') throw UsageError{"--runs needs A-B with whole numbers, got '" + text + "'"};
+  return static_cast<std::size_t>(v);
+}
+
+void parseRuns(Arguments& a, const std::string& v) {
+  const std::size_t dash = v.find('-');
+  a.first = index(v.substr(0, dash));
+  a.last = dash == std::string::npos ? a.first : index(v.substr(dash + 1));
+  if (a.last < a.first) throw UsageError{"--runs A-B needs A <= B, got '" + v + "'"};
+  a.haveRuns = true;
+}
+
+void checkModes(const Arguments& a) {
+  const int modes = !a.collect.empty() + a.haveRuns + a.prepare;
+  if (modes > 1) throw UsageError{"--prepare, --runs and --collect are separate steps: give one"};
+  if (!a.collect.empty()) return;
+  if (a.output.empty()) throw UsageError{"--output DIR is required"};
+  if (!a.haveRuns && a.sweep.empty()) throw UsageError{"--sweep FILE is required"};
+  if (a.engine != "local") throw UsageError{"unknown --engine '" + a.engine + "' (this build has: local)"};
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError{f + " needs a value"};
+      return argv[++i];
+    };
+    if (f == "--help" || f == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (f == "--sweep") a.sweep = value();
+    else if (f == "--output") a.output = value();
+    else if (f == "--collect") a.collect = value();
+    else if (f == "--engine") a.engine = value();
+    else if (f == "--prepare") a.prepare = true;
+    else if (f == "--runs") parseRuns(a, value());
+    else if (f == "--jobs") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 64) throw UsageError{"--jobs must be an integer in [1, 64], got '" + v + "'"};
+      a.jobs = static_cast<int>(n);
+    } else throw UsageError{"unknown option '" + f + "'"};
+  }
+  checkModes(a);
+  return a;
+}
+
+std::string sweepPath(const std::string& s) {
+  if (s.find('/') != std::string::npos || s.find(".csv") != std::string::npos) return s;
+  return emusim::modelFile("sweeps/" + s + ".csv");
+}
+
+void runRange(const std::string& dir, std::size_t first, std::size_t last, int jobs) {
+  std::size_t done = 0;
+  const emusim::SweepRunStats s = emusim::runSweepRuns(dir, first, last, jobs, [&](const std::string& id, const std::string& status) {
+    std::printf("  %s %s (%zu)\n", id.c_str(), status.c_str(), ++done);
+    std::fflush(stdout);
+  });
+  std::printf("runs %zu-%zu: %zu skipped (complete), %zu ran, %zu of them failed; %.1f s on %d thread(s)\n", first, last,
+              s.skipped, s.ran, s.failed, s.wall_s, jobs);
+}
+
+void collect(const std::string& dir) {
+  const emusim::SweepCollectStats s = emusim::collectSweep(dir);
+  std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing) into %s/sweep.csv\n", s.runs, s.ok, s.failed, s.missing,
+              dir.c_str());
+}
+
+int run(int argc, char** argv) {
+  const Arguments a = parse(argc, argv);
+  if (!a.collect.empty()) {
+    collect(a.collect);
+    return 0;
+  }
+  if (a.haveRuns) {
+    runRange(a.output, a.first, a.last, a.jobs);
+    return 0;
+  }
+  const emusim::PreparedSweep p = emusim::prepareSweep(sweepPath(a.sweep), a.output);
+  const std::size_t n = p.manifest.runs.size();
+  std::printf("sweep %s: %zu runs x %zu conditions, %s %s\n", a.sweep.c_str(), n, p.manifest.conditions.size(),
+              p.existed ? "resuming in" : "prepared in", a.output.c_str());
+  if (a.prepare) return 0;
+  runRange(a.output, 0, n - 1, a.jobs);
+  collect(a.output);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return emusim::runToolMain(run, argc, argv); }
