@@ -35,7 +35,8 @@ std::string SweepManifest::setupCsv(const std::string& taskFile) const {
   std::string conds;
   for (const std::string& c : conditions) conds += (conds.empty() ? "" : " ") + c;
   return "parameter,value\n" + csvRow({"task", taskFile}) + csvRow({"conditions", conds}) +
-         csvRow({"record_interval", shortNumberText(recordInterval_s)});
+         csvRow({"record_interval", shortNumberText(recordInterval_s)}) +
+         csvRow({"equilibrium_start", equilibriumStart ? "yes" : "no"});
 }
 
 SweepManifest SweepManifest::read(const std::string& dir) {
@@ -48,6 +49,8 @@ SweepManifest SweepManifest::read(const std::string& dir) {
       for (std::string c; in >> c;) s.conditions.push_back(c);
     } else if (name == "record_interval") {
       s.recordInterval_s = parseExactNumber(value, dir + "/setup.csv record_interval");
+    } else if (name == "equilibrium_start") {
+      s.equilibriumStart = value == "yes";
     }
   }
   const std::vector<std::string>& h = m.header();

@@ -47,6 +47,7 @@ SweepManifest manifestOf(const SweepDefinition& d) {
   m.oneAtATime = plan.oneAtATime;
   m.conditions = d.conditions;
   m.recordInterval_s = d.recordInterval_s;
+  m.equilibriumStart = d.equilibriumStart;
   // Through the manifest's own text, so the runs use exactly what any engine reads back.
   for (SweepRun r : plan.runs) {
     for (double& v : r.values) v = parseExactNumber(shortNumberText(v), "sweep value");

@@ -24,6 +24,7 @@ TaskOptions runOptions(const SweepManifest& m, const SweepRun& run, const std::s
   TaskOptions o;
   o.condition = TaskCondition::fromName(condition);
   o.recordInterval_s = m.recordInterval_s;
+  o.equilibriumStart = m.equilibriumStart;
   for (std::size_t p = 0; p < m.parameters.size(); ++p) {
     const SweepParameter& sp = sweepParameter(m.parameters[p]);
     if (sp.target == SweepParameter::Target::Scaling) sp.applyTo(o.scaling, run.values[p]);

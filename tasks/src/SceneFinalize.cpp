@@ -51,14 +51,21 @@ void SceneBuilder::assemble() {
     if (c.hasScalarQ) s.updQ()[c.q] = postureQ_[c.q];
   lockForCondition(s);
   m.getSystem().realize(s, SimTK::Stage::Position);
+  // The Assembler does not keep a State-locked mobilizer where it is (it returns the rigid
+  // condition's locked joints at 0 whenever it has work to do, e.g. a grasp away from the
+  // posture's hands, PayloadParameters::graspOffset): they are unlocked for the assembly, kept at
+  // the posture by the Assembler's own lock, and locked again there.
+  for (SimTK::MobilizedBodyIndex b : scene_->locked_) m.getMatter().getMobilizedBody(b).unlock(s);
   try {
     SimTK::Assembler assembler(m.getSystem());
+    for (SimTK::MobilizedBodyIndex b : scene_->locked_) assembler.lockMobilizer(b);
     assembler.setErrorTolerance(1e-10);
     assembler.setAccuracy(1e-10);
     assembler.assemble(s);
   } catch (const std::exception& e) {
     throw Error(what() + ": assembly failed (the hands cannot be placed at the task's start): " + e.what());
   }
+  for (SimTK::MobilizedBodyIndex b : scene_->locked_) m.getMatter().getMobilizedBody(b).lock(s, SimTK::Motion::Position);
   m.getSystem().realize(s, SimTK::Stage::Position);
   // A weld's errors are 3 rotations (rad) then 3 translations (m); a ball's, 3 translations.
   double position_m = 0, rotation_rad = 0;

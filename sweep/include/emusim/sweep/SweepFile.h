@@ -5,6 +5,7 @@
 //                                    path (relative to the sweep file's folder). Required.
 //   conditions,C1 C2 ...,-,...       optional; default: the task file's conditions
 //   record_interval,S,s,...          optional recording interval in (0, 0.01]; default 0.01
+//   equilibrium_start,yes|no,-,...   optional (TaskOptions::equilibriumStart); default yes
 //   grid:NAME,VALUES,UNIT,...        one axis of a grid; several grid rows: Cartesian product,
 //                                    the first row varying slowest
 //   list:NAME,VALUES,UNIT,...        explicit points: every list row has the same number of
@@ -32,6 +33,7 @@ struct SweepDefinition {
   std::string taskFile;  // the base task file, resolved
   std::vector<std::string> conditions;
   double recordInterval_s = 0.01;
+  bool equilibriumStart = true;
   std::vector<SweepAxis> grid, lists, perturbations;
   bool oneAtATime() const { return !perturbations.empty(); }
 };

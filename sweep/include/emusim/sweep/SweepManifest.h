@@ -2,7 +2,7 @@
 // A prepared sweep folder DIR (emusim_sweep --prepare):
 //   DIR/sweep_file.csv   the sweep file as given (a rerun must give the same one)
 //   DIR/base_task.csv    the base task file as it was
-//   DIR/setup.csv        conditions and recording interval of every run
+//   DIR/setup.csv        conditions, recording interval and start of every run
 //   DIR/manifest.csv     run_id[,group,change],<one column per varied parameter>: the runs
 //   DIR/tasks/<id>.csv   each run's task file (the base with the run's task-file values)
 //   DIR/runs/<id>/       written by the runs (SweepRunFolder.h)
@@ -21,6 +21,7 @@ struct SweepManifest {
   std::vector<SweepRun> runs;
   std::vector<std::string> conditions;
   double recordInterval_s = 0.01;
+  bool equilibriumStart = true;
 
   // The prefix columns every collected row starts with: run_id[,group,change],<parameters>.
   std::vector<std::string> prefixHeader() const;
