@@ -82,6 +82,13 @@ void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
     writeConditionFiles(c.result, (tmp / c.condition).string());
   }
   writeFileAtomically((tmp / "summary.csv").string(), runSummaryCsv(conditions));
+  // Wall times (not collected: they differ from run to run) for the overhead measurement.
+  std::string timing = "condition,scene_s,simulation_s,inverse_dynamics_s,integrator_steps\n";
+  for (const SweepConditionRun& c : conditions)
+    if (c.ok)
+      timing += csvRow({c.condition, shortNumberText(c.result.sceneWall_s), shortNumberText(c.result.simulationWall_s),
+                        shortNumberText(c.result.inverseDynamicsWall_s), std::to_string(c.result.integratorSteps)});
+  writeFileAtomically((tmp / "timing.csv").string(), timing);
   if (studyFigures && failure.empty()) {
     std::string findings;
     writeFileAtomically((tmp / "headline.csv").string(), studyFiles(conditions, findings));

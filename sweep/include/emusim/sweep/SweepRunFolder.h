@@ -5,6 +5,8 @@
 //   summary.csv         condition,status,error,coordinate,work_J,positive_work_J,
 //                       negative_work_J,max_torque_Nm,min_torque_Nm,torque_range_Nm,suit_work_J
 //                       (a failed condition: one row, status failed, its one-line error)
+//   timing.csv          condition,scene_s,simulation_s,inverse_dynamics_s,integrator_steps
+//                       (wall times: not collected, they differ from one run to the next)
 //   headline.csv        figure,value: the payload study's headline figures (headlineFigures)
 //   findings.csv        finding,holds,thesis: the study's findings (evaluateFindings)
 //                       (these two for payload_translation runs whose conditions all ran)

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Invalid sweep files: each is one `error:` line naming the file, the line and the value, exit 1,
+# and nothing is written (no output folder, no temporary folder).
+# Usage: bad_sweep_files_test.sh EMUSIM_SWEEP WORK_DIR
+set -euo pipefail
+sweep=$1 work=$2
+rm -rf "$work" && mkdir -p "$work"
+head='parameter,value,unit,source
+task,spartan_payload,-,test'
+
+bad() {  # expected-message-fragment, then the rows after the header and task row
+  local expect=$1 file="$work/bad.csv"
+  shift
+  printf '%s\n' "$head" "$@" > "$file"
+  if "$sweep" --sweep "$file" --output "$work/out" --prepare 2> "$work/err"; then
+    echo "accepted: $*"; exit 1
+  fi
+  test "$(wc -l < "$work/err")" = 1
+  grep -q "^error: .*$expect" "$work/err" || { echo "expected '$expect', got: $(cat "$work/err")"; exit 1; }
+  test ! -e "$work/out"
+  test -z "$(ls -d "$work"/out.tmp-* 2> /dev/null)"
+}
+bad "bad.csv:3: 'grid:payload_colour' = '1 2'.*unknown sweep parameter" "grid:payload_colour,1 2,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1200 20000'.*outside the physical range" "grid:payload_mass,1200 20000,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = ''.*no values (an empty grid)" "grid:payload_mass,,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1000:0:1200'.*whole number" "grid:payload_mass,1000:0:1200,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1000:300:1200'.*whole number" "grid:payload_mass,1000:300:1200,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1000:100'.*START:STEP:STOP" "grid:payload_mass,1000:100,kg,test"
+bad "bad.csv:4: 'list:payload_mass' = '1300'.*given twice" "grid:payload_mass,1200,kg,test" "list:payload_mass,1300,kg,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1200'.*unit must be 'kg', found ''" "grid:payload_mass,1200,,test"
+bad "bad.csv:3: 'grid:grasp_offset_x' = '0.1'.*unit must be 'm', found 'mm'" "grid:grasp_offset_x,0.1,mm,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1200'.*source (or reason) column is empty" "grid:payload_mass,1200,kg,"
+bad "bad.csv:3: 'perturb:arm_passive' = '150'.*in (0, 100) %" "perturb:arm_passive,150,%,test"
+bad "bad.csv:3: perturb:grasp_offset_x: its base value is 0" "perturb:grasp_offset_x,10,%,test"
+bad "bad.csv:4: perturb rows cannot be mixed" "grid:payload_mass,1200,kg,test" "perturb:arm_passive,10,%,test"
+bad "bad.csv:4: list 'payload_size_x' has 1 values" "list:payload_mass,1000 1200,kg,test" "list:payload_size_x,2,m,test"
+bad "bad.csv:3: 'conditions' = 'rigid_suited floating'" "conditions,rigid_suited floating,-,test" "grid:payload_mass,1200,kg,test"
+bad "bad.csv:3: 'colour' = 'red'.*unknown item" "colour,red,-,test"
+bad "bad.csv: nothing varies" "conditions,rigid_suited,-,test"
+bad "bad.csv:3: .grid:path_distance. = .0 0.1..*outside the physical range \[0.001, 1\]" "grid:path_distance,0 0.1,m,test"
+echo "bad sweep files: all rejected, nothing written"

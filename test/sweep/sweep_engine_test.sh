@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# emusim_sweep's local engine end to end on a small sweep (6 runs x 2 conditions, 2 s paths):
+#  1. --jobs 2 and --jobs 1 give the same sweep.csv, byte for byte, and each run's condition files
+#     equal those of emusim_task run on the same task file alone;
+#  2. an unreachable grasp is a failed run with its one-line error, and the sweep goes on;
+#  3. killed (SIGKILL) after its first run markers and rerun, the sweep skips the complete runs,
+#     runs only the others, and ends with the uninterrupted sweep's sweep.csv;
+#  4. the cluster hooks: --prepare runs nothing, --runs A-B runs only those, --collect marks the
+#     rest missing;
+#  5. a changed sweep file in an existing folder is an error.
+# Usage: sweep_engine_test.sh EMUSIM_SWEEP EMUSIM_TASK WORK_DIR
+set -euo pipefail
+sweep=$1 task=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+cat > "$work/small.csv" <<'CSV'
+parameter,value,unit,source
+task,spartan_payload,-,test: the Spartan payload
+conditions,rigid_suited compliant_unsuited,-,test: one suited and one compliant condition
+grid:grasp_offset_x,-0.1 0 0.3,m,test: 0.3 m forward is beyond the rigid reach
+grid:payload_mass,1000 1200,kg,test
+grid:path_duration,2,s,test: a short path keeps the test quick
+CSV
+
+"$sweep" --sweep "$work/small.csv" --output "$work/j2" --jobs 2 > "$work/j2.log"
+"$sweep" --sweep "$work/small.csv" --output "$work/j1" --jobs 1 > "$work/j1.log"
+cmp "$work/j1/sweep.csv" "$work/j2/sweep.csv"
+cmp "$work/j1/headline.csv" "$work/j2/headline.csv"
+grep -q "0 skipped (complete), 6 ran, 2 of them failed" "$work/j2.log"
+test "$(ls "$work/j2/runs" | wc -l)" = 6
+
+# 1. each complete run equals emusim_task on its task file
+for id in r0000 r0003; do
+  "$task" --task "$work/j2/tasks/$id.csv" --output "$work/task_$id" --conditions rigid_suited,compliant_unsuited \
+    --jobs 1 --no-figures > /dev/null
+  for c in rigid_suited compliant_unsuited; do
+    for f in coordinates.mot inverse_dynamics.sto cumulative_work.csv stick_points.csv; do
+      cmp "$work/task_$id/$c/$f" "$work/j2/runs/$id/$c/$f"
+    done
+  done
+done
+
+# 2. the unreachable grasp (x = 0.3 m, runs r0004 and r0005): rigid failed with its error,
+# compliant ran; every other row ok
+for id in r0004 r0005; do
+  grep -q "^failed: rigid_suited: .*unreachable target" "$work/j2/runs/$id/DONE"
+  grep -q "^$id,0.3,.*,rigid_suited,failed,.*unreachable target" "$work/j2/sweep.csv"
+  grep -q "^$id,0.3,.*,compliant_unsuited,ok,," "$work/j2/sweep.csv"
+done
+test "$(grep -c ',failed,' "$work/j2/sweep.csv")" = 2
+test "$(awk -F, 'NR > 1 && $6 != "ok" && $6 != "failed"' "$work/j2/sweep.csv" | wc -l)" = 0
+
+# 3. kill after two run markers, rerun
+"$sweep" --sweep "$work/small.csv" --output "$work/killed" --jobs 1 > "$work/killed1.log" &
+pid=$!
+for _ in $(seq 600); do
+  n=$(ls "$work"/killed/runs/*/DONE 2> /dev/null | wc -l)
+  [ "$n" -ge 2 ] && break
+  sleep 0.1
+done
+kill -9 "$pid" 2> /dev/null || true
+wait "$pid" 2> /dev/null || true
+done_before=$(ls "$work"/killed/runs/*/DONE | wc -l)
+complete_before=$(grep -l '^ok' "$work"/killed/runs/*/DONE | wc -l)
+test "$done_before" -lt 6
+"$sweep" --sweep "$work/small.csv" --output "$work/killed" --jobs 2 > "$work/killed2.log"
+grep -q "resuming in" "$work/killed2.log"
+grep -q "$complete_before skipped (complete), $((6 - complete_before)) ran" "$work/killed2.log"
+cmp "$work/j2/sweep.csv" "$work/killed/sweep.csv"
+echo "killed after $done_before run markers ($complete_before complete); the rerun skipped $complete_before"
+
+# 4. the cluster hooks
+"$sweep" --sweep "$work/small.csv" --output "$work/hooks" --prepare > "$work/prepare.log"
+grep -q "6 runs x 2 conditions, prepared in" "$work/prepare.log"
+test "$(ls "$work/hooks/runs" | wc -l)" = 0 && test -f "$work/hooks/manifest.csv"
+"$sweep" --output "$work/hooks" --runs 1-2 --jobs 2 > /dev/null
+test "$(ls "$work/hooks/runs" | wc -l)" = 2
+"$sweep" --collect "$work/hooks" | grep -q "collected 6 runs (2 ok, 0 failed, 4 missing)"
+"$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "2 skipped (complete), 4 ran, 2 of them failed"
+"$sweep" --collect "$work/hooks" > /dev/null
+cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
+if "$sweep" --output "$work/hooks" --runs 4-9 2> "$work/range.err"; then exit 1; fi
+grep -q "outside its runs 0-5" "$work/range.err"
+
+# 5. another sweep file in the same folder
+sed 's/1000 1200/1000 1300/' "$work/small.csv" > "$work/changed.csv"
+if "$sweep" --sweep "$work/changed.csv" --output "$work/j2" 2> "$work/changed.err"; then exit 1; fi
+grep -q "was prepared from a different sweep file" "$work/changed.err"
+echo "sweep engine: all checks passed"
