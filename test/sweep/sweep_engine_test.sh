@@ -53,7 +53,7 @@ test "$(awk -F, 'NR > 1 && $6 != "ok" && $6 != "failed"' "$work/j2/sweep.csv" | 
 "$sweep" --sweep "$work/small.csv" --output "$work/killed" --jobs 1 > "$work/killed1.log" &
 pid=$!
 for _ in $(seq 600); do
-  n=$(ls "$work"/killed/runs/*/DONE 2> /dev/null | wc -l)
+  n=$( (ls "$work"/killed/runs/*/DONE 2> /dev/null || true) | wc -l)
   [ "$n" -ge 2 ] && break
   sleep 0.1
 done
