@@ -135,12 +135,12 @@ void addRow(SweepDefinition& d, const Row& r) {
       throw Error(r.at + ": " + e.what());
     }
     if (!(d.recordInterval_s > 0 && d.recordInterval_s <= 0.01)) throw Error(r.at + ": must be in (0, 0.01] s");
-  } else if (r.name == "equilibrium_start") {
+  } else if (r.name == "equilibrium_start" || r.name == "condition_files") {
     requireUnit(r, "-");
     if (r.value != "yes" && r.value != "no") throw Error(r.at + ": must be yes or no");
-    d.equilibriumStart = r.value == "yes";
+    (r.name == "equilibrium_start" ? d.equilibriumStart : d.conditionFiles) = r.value == "yes";
   } else {
-    throw Error(r.at + ": unknown item (task, conditions, record_interval, equilibrium_start, grid:NAME, list:NAME, perturb:NAME)");
+    throw Error(r.at + ": unknown item (task, conditions, record_interval, equilibrium_start, condition_files, grid:NAME, list:NAME, perturb:NAME)");
   }
 }
 

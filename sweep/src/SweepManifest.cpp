@@ -36,7 +36,8 @@ std::string SweepManifest::setupCsv(const std::string& taskFile) const {
   for (const std::string& c : conditions) conds += (conds.empty() ? "" : " ") + c;
   return "parameter,value\n" + csvRow({"task", taskFile}) + csvRow({"conditions", conds}) +
          csvRow({"record_interval", shortNumberText(recordInterval_s)}) +
-         csvRow({"equilibrium_start", equilibriumStart ? "yes" : "no"});
+         csvRow({"equilibrium_start", equilibriumStart ? "yes" : "no"}) +
+         csvRow({"condition_files", conditionFiles ? "yes" : "no"});
 }
 
 SweepManifest SweepManifest::read(const std::string& dir) {
@@ -51,6 +52,8 @@ SweepManifest SweepManifest::read(const std::string& dir) {
       s.recordInterval_s = parseExactNumber(value, dir + "/setup.csv record_interval");
     } else if (name == "equilibrium_start") {
       s.equilibriumStart = value == "yes";
+    } else if (name == "condition_files") {
+      s.conditionFiles = value == "yes";
     }
   }
   const std::vector<std::string>& h = m.header();

@@ -48,6 +48,7 @@ SweepManifest manifestOf(const SweepDefinition& d) {
   m.conditions = d.conditions;
   m.recordInterval_s = d.recordInterval_s;
   m.equilibriumStart = d.equilibriumStart;
+  m.conditionFiles = d.conditionFiles;
   // Through the manifest's own text, so the runs use exactly what any engine reads back.
   for (SweepRun r : plan.runs) {
     for (double& v : r.values) v = parseExactNumber(shortNumberText(v), "sweep value");

@@ -78,6 +78,7 @@ void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
       if (failure.empty()) failure = c.condition + ": " + c.error;
       continue;
     }
+    if (!m.conditionFiles) continue;
     fs::create_directory(tmp / c.condition);
     writeConditionFiles(c.result, (tmp / c.condition).string());
   }

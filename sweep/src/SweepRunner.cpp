@@ -63,13 +63,16 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
     }
     pending.push_back(std::move(p));
   }
+  stats.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string writeError;  // a folder that cannot be written stops the sweep (after the pool)
   const auto finish = [&](std::size_t job) {
     PendingRun& p = pending[jobOf[job].first];
     if (++p.finished != p.conditions.size()) return;
     const SweepRun& run = m.runs[p.index];
+    const auto w0 = std::chrono::steady_clock::now();
     try {
       writeRunFolder(dir, m, run, p.conditions, payload);
+      stats.folderWrite_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     } catch (const std::exception& e) {
       if (writeError.empty()) writeError = e.what();
       return;

@@ -11,6 +11,7 @@
 #include "emusim/sweep/SweepRunner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -104,12 +105,15 @@ void runRange(const std::string& dir, std::size_t first, std::size_t last, int j
   });
   std::printf("runs %zu-%zu: %zu skipped (complete), %zu ran, %zu of them failed; %.1f s on %d thread(s)\n", first, last,
               s.skipped, s.ran, s.failed, s.wall_s, jobs);
+  std::printf("sweep's own time: %.3f s reading the manifest and task files, %.3f s writing the run folders\n", s.setup_s,
+              s.folderWrite_s);
 }
 
 void collect(const std::string& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
   const emusim::SweepCollectStats s = emusim::collectSweep(dir);
-  std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing) into %s/sweep.csv\n", s.runs, s.ok, s.failed, s.missing,
-              dir.c_str());
+  std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing) into %s/sweep.csv in %.3f s\n", s.runs, s.ok, s.failed,
+              s.missing, dir.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 int run(int argc, char** argv) {
@@ -122,10 +126,12 @@ int run(int argc, char** argv) {
     runRange(a.output, a.first, a.last, a.jobs);
     return 0;
   }
+  const auto t0 = std::chrono::steady_clock::now();
   const emusim::PreparedSweep p = emusim::prepareSweep(sweepPath(a.sweep), a.output);
   const std::size_t n = p.manifest.runs.size();
-  std::printf("sweep %s: %zu runs x %zu conditions, %s %s\n", a.sweep.c_str(), n, p.manifest.conditions.size(),
-              p.existed ? "resuming in" : "prepared in", a.output.c_str());
+  std::printf("sweep %s: %zu runs x %zu conditions, %s %s (%.3f s)\n", a.sweep.c_str(), n, p.manifest.conditions.size(),
+              p.existed ? "resuming in" : "prepared in", a.output.c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (a.prepare) return 0;
   runRange(a.output, 0, n - 1, a.jobs);
   collect(a.output);

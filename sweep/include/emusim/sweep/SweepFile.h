@@ -6,6 +6,9 @@
 //   conditions,C1 C2 ...,-,...       optional; default: the task file's conditions
 //   record_interval,S,s,...          optional recording interval in (0, 0.01]; default 0.01
 //   equilibrium_start,yes|no,-,...   optional (TaskOptions::equilibriumStart); default yes
+//   condition_files,yes|no,-,...     optional: each run's per-condition time series (the files
+//                                    emusim_task writes); default yes. no: summaries only (the
+//                                    tidy CSV is the same; about 0.07 s less per condition)
 //   grid:NAME,VALUES,UNIT,...        one axis of a grid; several grid rows: Cartesian product,
 //                                    the first row varying slowest
 //   list:NAME,VALUES,UNIT,...        explicit points: every list row has the same number of
@@ -34,6 +37,7 @@ struct SweepDefinition {
   std::vector<std::string> conditions;
   double recordInterval_s = 0.01;
   bool equilibriumStart = true;
+  bool conditionFiles = true;
   std::vector<SweepAxis> grid, lists, perturbations;
   bool oneAtATime() const { return !perturbations.empty(); }
 };

@@ -22,6 +22,7 @@ struct SweepManifest {
   std::vector<std::string> conditions;
   double recordInterval_s = 0.01;
   bool equilibriumStart = true;
+  bool conditionFiles = true;
 
   // The prefix columns every collected row starts with: run_id[,group,change],<parameters>.
   std::vector<std::string> prefixHeader() const;

@@ -1,7 +1,8 @@
 #pragma once
 // One run's folder DIR/runs/<id>/, written whole (built in runs/<id>.tmp-PID, renamed):
 //   values.csv          parameter,value,unit: the run's varied values
-//   <condition>/        the condition's result files (StudyFiles.h writeConditionFiles)
+//   <condition>/        the condition's result files (StudyFiles.h writeConditionFiles),
+//                       unless the sweep file says condition_files,no
 //   summary.csv         condition,status,error,coordinate,work_J,positive_work_J,
 //                       negative_work_J,max_torque_Nm,min_torque_Nm,torque_range_Nm,suit_work_J
 //                       (a failed condition: one row, status failed, its one-line error)

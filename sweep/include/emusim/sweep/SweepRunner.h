@@ -13,6 +13,9 @@ namespace emusim {
 struct SweepRunStats {
   std::size_t selected = 0, skipped = 0, ran = 0, failed = 0;
   double wall_s = 0;
+  // The sweep's own share of wall_s: reading the manifest and the run task files, and writing
+  // the run folders (summary, headline figures, findings, the condition files, the marker).
+  double setup_s = 0, folderWrite_s = 0;
 };
 
 // `onRun(id, marker line)` (may be empty) is called, serialized, as each run's folder is written.
