@@ -125,7 +125,8 @@ def tornado(ax, figure, entries):
     groups = sorted(entries, key=lambda g: max(abs(v) for v in entries[g].values()))
     for i, g in enumerate(groups):
         for change, pct in entries[g].items():
-            ax.barh(i, pct, color="tab:blue" if change.startswith("-") else "tab:red", height=0.6)
+            minus = change.startswith("-")  # -X % above, +X % below: both show when of one sign
+            ax.barh(i + (0.17 if minus else -0.17), pct, color="tab:blue" if minus else "tab:red", height=0.34)
     ax.set_yticks(range(len(groups)))
     ax.set_yticklabels(groups, fontsize=7)
     ax.axvline(0, color="black", linewidth=0.8)

@@ -10,7 +10,7 @@ add_test(NAME sweep.bad_sweep_files_rejected_nothing_written
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_sweep_files_test.sh $<TARGET_FILE:emusim_sweep_tool>
           ${CMAKE_CURRENT_BINARY_DIR}/bad)
 
-# The shipped sweeps in full (the workspace map: 49 runs x 4 conditions; the sensitivity sweep:
+# The shipped sweeps in full (the workspace map: 25 runs x 4 conditions; the sensitivity sweep:
 # 21 runs x 4), with their figures: minutes on 2 cores, so labelled long.
 add_test(NAME sweep.shipped_workspace_map_and_sensitivity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_sweeps_test.sh $<TARGET_FILE:emusim_sweep_tool>

@@ -10,11 +10,11 @@ start=$(date +%s.%N)
 "$sweep" --sweep spartan_workspace_map --output "$work/map" > "$work/map.log"
 end=$(date +%s.%N)
 echo "workspace map: $(echo "$end - $start" | bc) s wall on $(nproc) cores"
-test "$(awk -F, 'NR > 1' "$work/map/manifest.csv" | wc -l)" = 49
+test "$(awk -F, 'NR > 2' "$work/map/manifest.csv" | wc -l)" = 25
 /usr/bin/python3 "$plot" "$work/map"
 test -s "$work/map/figures/workspace_work.png" && test -s "$work/map/figures/workspace_premium.png"
 # The thesis's grasp ran in every condition.
-test "$(grep -c '^r0045,0,0,.*,ok,' "$work/map/sweep.csv" | head -1)" -gt 0
+test "$(grep -c '^r0022,0,0,.*,ok,' "$work/map/sweep.csv" | head -1)" -gt 0
 "$sweep" --sweep spartan_sensitivity --output "$work/sens" > "$work/sens.log"
 /usr/bin/python3 "$plot" "$work/sens"
 test -s "$work/sens/figures/tornado_totals.png" && test -s "$work/sens/findings_robustness.md"

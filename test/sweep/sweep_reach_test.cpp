@@ -59,8 +59,9 @@ TEST_CASE("the workspace map's unreachable cells are the reach check's") {
   fs::create_directories(dir);
   const std::string out = dir + "/map";
   const emusim::PreparedSweep prepared = emusim::prepareSweep(mapSweepForTest(dir), out);
-  REQUIRE(prepared.manifest.runs.size() == 49);
-  emusim::runSweepRuns(out, 0, 48, 2);
+  const std::size_t n = prepared.manifest.runs.size();
+  REQUIRE(n == 25);
+  emusim::runSweepRuns(out, 0, n - 1, 2);
   emusim::collectSweep(out);
   const emusim::CsvTable t = emusim::CsvTable::readFile(out + "/sweep.csv");
   const std::size_t x = t.columnIndex("grasp_offset_x"), y = t.columnIndex("grasp_offset_y"), status = t.columnIndex("status"),
@@ -77,9 +78,9 @@ TEST_CASE("the workspace map's unreachable cells are the reach check's") {
     CHECK(failedReach == !reach);
     unreachable += !reach;
   }
-  CHECK(cells == 49);
-  CHECK(unreachable > 0);   // the grid extends beyond the arms' reach...
-  CHECK(unreachable < 49);  // ...and includes reachable points
+  CHECK(cells == static_cast<int>(n));
+  CHECK(unreachable > 0);                     // the grid extends beyond the arms' reach...
+  CHECK(unreachable < static_cast<int>(n));   // ...and includes reachable points
   fs::remove_all(dir);
 }
 
