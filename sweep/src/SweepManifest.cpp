@@ -5,6 +5,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/sweep/SweepParameter.h"
 
+#include <filesystem>
 #include <sstream>
 
 namespace emusim {
@@ -41,6 +42,8 @@ std::string SweepManifest::setupCsv(const std::string& taskFile) const {
 }
 
 SweepManifest SweepManifest::read(const std::string& dir) {
+  if (!std::filesystem::exists(dir + "/manifest.csv"))
+    throw Error(dir + " is not a prepared sweep folder (no manifest.csv): prepare it with --sweep FILE --output DIR --prepare");
   const CsvTable setup = CsvTable::readFile(dir + "/setup.csv"), m = CsvTable::readFile(dir + "/manifest.csv");
   SweepManifest s;
   for (std::size_t r = 0; r < setup.rowCount(); ++r) {

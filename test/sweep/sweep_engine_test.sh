@@ -80,6 +80,8 @@ test "$(ls "$work/hooks/runs" | wc -l)" = 2
 cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
 if "$sweep" --output "$work/hooks" --runs 4-9 2> "$work/range.err"; then exit 1; fi
 grep -q "outside its runs 0-5" "$work/range.err"
+if "$sweep" --output "$work/nothing" --runs 0-1 2> "$work/nothing.err"; then exit 1; fi
+grep -q "is not a prepared sweep folder" "$work/nothing.err"
 
 # 5. another sweep file in the same folder
 sed 's/1000 1200/1000 1300/' "$work/small.csv" > "$work/changed.csv"
