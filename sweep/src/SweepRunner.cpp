@@ -9,7 +9,9 @@
 #include "emusim/tasks/TaskDefinition.h"
 
 #include <chrono>
+#include <filesystem>
 #include <map>
+#include <set>
 
 namespace emusim {
 namespace {
@@ -19,6 +21,19 @@ struct PendingRun {
   std::vector<SweepConditionRun> conditions;
   std::size_t finished = 0;
 };
+
+// A killed sweep leaves its half-built run folders (runs/<id>.tmp-...): those of the runs about
+// to run again are removed (another process's runs, e.g. another array task's, are left alone).
+void removeStaleFolders(const std::string& dir, const std::set<std::string>& ids) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/runs", ec)) {
+    const std::string name = e.path().filename().string();
+    const std::size_t tmp = name.find(".tmp-");
+    if (tmp != std::string::npos && ids.count(name.substr(0, tmp))) stale.push_back(e.path());
+  }
+  for (const auto& p : stale) std::filesystem::remove_all(p, ec);
+}
 
 TaskOptions runOptions(const SweepManifest& m, const SweepRun& run, const std::string& condition) {
   TaskOptions o;
@@ -63,6 +78,9 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
     }
     pending.push_back(std::move(p));
   }
+  std::set<std::string> ids;
+  for (const PendingRun& p : pending) ids.insert(m.runs[p.index].id);
+  removeStaleFolders(dir, ids);
   stats.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string writeError;  // a folder that cannot be written stops the sweep (after the pool)
   const auto finish = [&](std::size_t job) {

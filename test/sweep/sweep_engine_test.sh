@@ -66,6 +66,7 @@ test "$done_before" -lt 6
 grep -q "resuming in" "$work/killed2.log"
 grep -q "$complete_before skipped (complete), $((6 - complete_before)) ran" "$work/killed2.log"
 cmp "$work/j2/sweep.csv" "$work/killed/sweep.csv"
+test -z "$(ls -d "$work"/killed/runs/*.tmp-* 2> /dev/null)"  # the killed run's half-built folder is gone
 echo "killed after $done_before run markers ($complete_before complete); the rerun skipped $complete_before"
 
 # 4. the cluster hooks
