@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Throughput of the local engine on 1 and 2 threads, and the sweep's own overhead per run: the
-# same sweep (8 runs x 4 conditions of the Spartan payload, payload mass and grasp height
-# varied) run with --jobs 1 and --jobs 2 in one session. Overhead: the sweep's own steps as the
+# same sweep (8 runs x 4 conditions of the Spartan payload, payload mass and path distance
+# varied) run with --jobs 1 and --jobs 2, alternately twice, in one session (the faster of each). Overhead: the sweep's own steps as the
 # tool times them in the --jobs 1 run (prepare, reading the manifest and task files, writing the
 # run folders, collect) per run, relative to a run's own time (scene + simulation + inverse
 # dynamics, each run's timing.csv); also the whole wall time minus the runs' own, which on a
@@ -26,8 +26,15 @@ wall() {  # jobs folder [sweep file] -> seconds
   t1=$(date +%s.%N)
   echo "$t1 - $t0" | bc
 }
+# Alternately twice, the faster of each: the other sessions' load on the shared cores comes and goes.
 w1=$(wall 1 "$work/j1")
 w2=$(wall 2 "$work/j2")
+w1b=$(wall 1 "$work/j1b")
+w2b=$(wall 2 "$work/j2b")
+cmp "$work/j1/sweep.csv" "$work/j1b/sweep.csv" && cmp "$work/j2/sweep.csv" "$work/j2b/sweep.csv"
+echo "walls: --jobs 1 $w1 s, $w1b s; --jobs 2 $w2 s, $w2b s"
+w1=$(echo "if ($w1b < $w1) $w1b else $w1" | bc)
+w2=$(echo "if ($w2b < $w2) $w2b else $w2" | bc)
 ws=$(wall 1 "$work/s1" "$work/summaries.csv")
 cmp "$work/j1/sweep.csv" "$work/j2/sweep.csv"
 cmp "$work/j1/sweep.csv" "$work/s1/sweep.csv"

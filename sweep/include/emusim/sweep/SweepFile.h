@@ -8,7 +8,7 @@
 //   equilibrium_start,yes|no,-,...   optional (TaskOptions::equilibriumStart); default yes
 //   condition_files,yes|no,-,...     optional: each run's per-condition time series (the files
 //                                    emusim_task writes); default yes. no: summaries only (the
-//                                    tidy CSV is the same; about 0.07 s less per condition)
+//                                    tidy CSV is the same; about 0.03 s less per condition)
 //   grid:NAME,VALUES,UNIT,...        one axis of a grid; several grid rows: Cartesian product,
 //                                    the first row varying slowest
 //   list:NAME,VALUES,UNIT,...        explicit points: every list row has the same number of
