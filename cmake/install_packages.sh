@@ -3,6 +3,9 @@
 # What the build and the CTest suite need:
 emusim_base_packages=(cmake make g++ libsimbody-dev liburdfdom-dev liburdfdom-tools libeigen3-dev
                       catch2 libbenchmark-dev python3-matplotlib)
+# What only the CTest suite needs besides: a single-node Slurm cluster for the sweep engine's
+# end-to-end test (test/slurm).
+emusim_test_packages=(slurm-wlm munge)
 emusim_install_missing() {
   local missing=() p sudo=""
   for p in "$@"; do

@@ -20,6 +20,7 @@ if [[ "$mode" == run ]]; then
   cmake --build "$build" -j"$(nproc)" --target spartan_payload
   "$build/bin/spartan_payload" --output "$root/results/spartan_payload"
 else
+  emusim_install_missing "${emusim_test_packages[@]}"
   cmake --build "$build" -j"$(nproc)"
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 fi

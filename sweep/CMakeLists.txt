@@ -1,6 +1,7 @@
 # emusim::sweep: sweep files (what varies over a base task file), their expansion into runs, the
 # local engine (every run through the task batch's pool, one folder per run, resumable) and the
-# tidy CSV collected from the run folders; on top of emusim::tasks.
+# tidy CSV collected from the run folders, and the Slurm engine (a job array of the same runs);
+# on top of emusim::tasks.
 emusim_add_library(sweep
   SOURCES
     src/SweepCollect.cpp
@@ -12,6 +13,7 @@ emusim_add_library(sweep
     src/SweepRunFolder.cpp
     src/SweepRunner.cpp
     src/SweepText.cpp
+    src/SlurmEngine.cpp
   DEPENDS emusim::tasks)
 
 # The library target is emusim_sweep (emusim_add_library's naming), so the program's target has

@@ -2,10 +2,12 @@
 // varies) as many task runs, each in its own folder DIR/runs/<id>/, and collects them into one
 // tidy DIR/sweep.csv. The local engine is --prepare, then every run on --jobs threads, then
 // --collect; the three steps are also offered one by one for a cluster engine (a job array runs
-// --runs A-B on each node, then --collect).
+// --runs A-B on each node, then --collect). --engine slurm is that: one Slurm job array
+// (SlurmEngine.h) over the runs not yet complete.
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/ToolMain.h"
+#include "emusim/sweep/SlurmEngine.h"
 #include "emusim/sweep/SweepCollect.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepRunner.h"
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -24,20 +27,35 @@ using emusim::UsageError;
 
 const char* kUsage =
     "usage: emusim_sweep --sweep FILE --output DIR [--jobs N] [--engine local]   prepare, run every run, collect\n"
+    "       emusim_sweep --sweep FILE --output DIR --engine slurm [--runs-per-task N] [--cpus-per-task N]\n"
+    "                    [--partition P] [--no-wait]     the same as a Slurm job array (sbatch; SLURM_CONF as usual)\n"
     "       emusim_sweep --sweep FILE --output DIR --prepare                     validate, expand, write DIR; run nothing\n"
     "       emusim_sweep --output DIR --runs A-B [--jobs N]                      run runs A..B of a prepared DIR\n"
     "       emusim_sweep --collect DIR                                           DIR/sweep.csv from the run folders\n"
     "  --sweep FILE   a sweep file (models/sweeps/*.csv), or the name of a shipped one (spartan_workspace_map)\n"
     "  --output DIR   the sweep folder; rerunning the same sweep skips complete runs and redoes the others\n"
     "  --jobs N       threads (default: all cores)\n"
-    "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n";
+    "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n"
+    "  --runs-per-task N  slurm: runs per array task (default 1)\n"
+    "  --cpus-per-task N  slurm: CPUs (and threads) per array task (default 1)\n"
+    "  --no-wait          slurm: return once submitted (then: emusim_sweep --collect DIR)\n";
 
 struct Arguments {
   std::string sweep, output, collect, engine = "local";
   bool prepare = false, haveRuns = false;
   std::size_t first = 0, last = 0;
   int jobs = std::max(1u, std::thread::hardware_concurrency());
+  emusim::SlurmOptions slurm;
+  bool slurmOption = false;  // a slurm-only option was given
 };
+
+int positive(const std::string& option, const std::string& v, long max) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end || n < 1 || n > max)
+    throw UsageError{option + " must be an integer in [1, " + std::to_string(max) + "], got '" + v + "'"};
+  return static_cast<int>(n);
+}
 
 std::size_t index(const std::string& text) {
   char* end = nullptr;
@@ -60,7 +78,9 @@ void checkModes(const Arguments& a) {
   if (!a.collect.empty()) return;
   if (a.output.empty()) throw UsageError{"--output DIR is required"};
   if (!a.haveRuns && a.sweep.empty()) throw UsageError{"--sweep FILE is required"};
-  if (a.engine != "local") throw UsageError{"unknown --engine '" + a.engine + "' (this build has: local)"};
+  if (a.engine != "local" && a.engine != "slurm") throw UsageError{"unknown --engine '" + a.engine + "' (local or slurm)"};
+  if (a.slurmOption && (a.engine != "slurm" || a.haveRuns || a.prepare))
+    throw UsageError{"--runs-per-task, --cpus-per-task, --partition and --no-wait need --engine slurm"};
 }
 
 Arguments parse(int argc, char** argv) {
@@ -80,13 +100,12 @@ Arguments parse(int argc, char** argv) {
     else if (f == "--engine") a.engine = value();
     else if (f == "--prepare") a.prepare = true;
     else if (f == "--runs") parseRuns(a, value());
-    else if (f == "--jobs") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 64) throw UsageError{"--jobs must be an integer in [1, 64], got '" + v + "'"};
-      a.jobs = static_cast<int>(n);
-    } else throw UsageError{"unknown option '" + f + "'"};
+    else if (f == "--jobs") a.jobs = positive(f, value(), 64);
+    else if (f == "--runs-per-task") { a.slurm.runsPerTask = static_cast<std::size_t>(positive(f, value(), 100000)); a.slurmOption = true; }
+    else if (f == "--cpus-per-task") { a.slurm.cpusPerTask = positive(f, value(), 64); a.slurmOption = true; }
+    else if (f == "--partition") { a.slurm.partition = value(); a.slurmOption = true; }
+    else if (f == "--no-wait") { a.slurm.wait = false; a.slurmOption = true; }
+    else throw UsageError{"unknown option '" + f + "'"};
   }
   checkModes(a);
   return a;
@@ -116,6 +135,29 @@ void collect(const std::string& dir) {
               s.missing, dir.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
+// The Slurm engine: the runs not yet complete as one job array; Slurm schedules them.
+void runOnSlurm(const Arguments& a, const emusim::SweepManifest& manifest) {
+  std::vector<std::size_t> pending;
+  for (std::size_t k = 0; k < manifest.runs.size(); ++k)
+    if (!emusim::runComplete(a.output, manifest.runs[k].id)) pending.push_back(k);
+  const std::size_t complete = manifest.runs.size() - pending.size();
+  std::printf("slurm: %zu of %zu runs to run (%zu complete, skipped)\n", pending.size(), manifest.runs.size(), complete);
+  if (pending.empty()) {
+    collect(a.output);
+    return;
+  }
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  std::fflush(stdout);
+  const emusim::SlurmSubmission s = emusim::submitSlurmSweep(a.output, pending, self, a.slurm);
+  std::printf("Slurm job %s: %zu array tasks of at most %zu runs (%s)\n", s.jobId.c_str(), s.arrayTasks,
+              a.slurm.runsPerTask, s.script.c_str());
+  if (!a.slurm.wait) {
+    std::printf("submitted; when it is done: emusim_sweep --collect %s\n", a.output.c_str());
+    return;
+  }
+  collect(a.output);
+}
+
 int run(int argc, char** argv) {
   const Arguments a = parse(argc, argv);
   if (!a.collect.empty()) {
@@ -133,6 +175,10 @@ int run(int argc, char** argv) {
               p.existed ? "resuming in" : "prepared in", a.output.c_str(),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (a.prepare) return 0;
+  if (a.engine == "slurm") {
+    runOnSlurm(a, p.manifest);
+    return 0;
+  }
   runRange(a.output, 0, n - 1, a.jobs);
   collect(a.output);
   return 0;

@@ -17,8 +17,6 @@ add_test(NAME sweep.shipped_workspace_map_and_sensitivity
           ${PROJECT_SOURCE_DIR}/sweep/tools/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/shipped)
 set_tests_properties(sweep.shipped_workspace_map_and_sensitivity PROPERTIES LABELS long TIMEOUT 1800)
 
-# Throughput with 2 jobs vs 1 (target >= 1.8x) and the sweep's overhead per run (< 5 %): timing,
-# so only meaningful on idle cores; labelled long.
-add_test(NAME sweep.measure_throughput_and_overhead
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/measure_sweep.sh $<TARGET_FILE:emusim_sweep_tool> ${CMAKE_CURRENT_BINARY_DIR}/measure)
-set_tests_properties(sweep.measure_throughput_and_overhead PROPERTIES LABELS long TIMEOUT 900)
+# Throughput with 2 jobs vs 1 and the sweep's overhead per run are measured by
+# test/sweep/measure_sweep.sh (README, Sweeps), not under CTest: timings on shared cores are
+# not a test.

@@ -1,0 +1,123 @@
+#include "emusim/sweep/SlurmEngine.h"
+
+#include "emusim/foundation/Error.h"
+#include "emusim/foundation/FileOutput.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
+
+namespace emusim {
+
+namespace {
+
+// Single quotes for the shell: the paths go into the script verbatim.
+std::string shellQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string batchScript(const std::string& dir, const std::string& tool, std::size_t tasks, const SlurmOptions& o) {
+  std::string s = "#!/bin/bash\n# Written by emusim_sweep --engine slurm: one array task per line of chunks.txt.\n";
+  s += "#SBATCH --job-name=emusim_sweep\n";
+  s += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
+  s += "#SBATCH --cpus-per-task=" + std::to_string(o.cpusPerTask) + "\n";
+  s += "#SBATCH --output=" + dir + "/slurm/%A_%a.out\n";
+  s += "#SBATCH --requeue\n";
+  if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
+  s += "set -euo pipefail\n";
+  s += "runs=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + shellQuoted(dir + "/slurm/chunks.txt") + ")\n";
+  s += "exec " + shellQuoted(tool) + " --output " + shellQuoted(dir) + " --runs \"$runs\" --jobs " +
+       std::to_string(o.cpusPerTask) + "\n";
+  return s;
+}
+
+// Runs argv, returns its exit status and what it wrote to stdout; stderr goes to `errorFile`.
+int runCapturing(const std::vector<std::string>& args, const std::string& errorFile, std::string& output) {
+  int fd[2];
+  if (pipe(fd) != 0) throw Error("cannot create a pipe for " + args[0]);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fd[1], 1);
+  posix_spawn_file_actions_addopen(&actions, 2, errorFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addclose(&actions, fd[0]);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fd[1]);
+  if (spawned != 0) {
+    close(fd[0]);
+    throw Error("cannot start " + args[0] + " (is Slurm installed and SLURM_CONF set?)");
+  }
+  char buffer[4096];
+  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) output.append(buffer, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+}  // namespace
+
+std::vector<std::string> chunkRunLists(const std::vector<std::size_t>& runs, std::size_t runsPerTask) {
+  if (runsPerTask < 1) throw Error("slurm engine: runs per array task must be >= 1");
+  // Each chunk is one contiguous range A-B (what `emusim_sweep --runs` takes), at most
+  // runsPerTask long: a resumed sweep's pending runs may have gaps.
+  std::vector<std::string> chunks;
+  for (std::size_t i = 0; i < runs.size();) {
+    std::size_t j = i;
+    while (j + 1 < runs.size() && runs[j + 1] == runs[j] + 1 && j + 1 - i < runsPerTask) ++j;
+    chunks.push_back(std::to_string(runs[i]) + "-" + std::to_string(runs[j]));
+    i = j + 1;
+  }
+  return chunks;
+}
+
+SlurmSubmission submitSlurmSweep(const std::string& outputDir, const std::vector<std::size_t>& pendingRuns,
+                                 const std::string& sweepTool, const SlurmOptions& options) {
+  if (pendingRuns.empty()) throw Error("slurm engine: no runs to submit");
+  if (options.cpusPerTask < 1) throw Error("slurm engine: cpus per task must be >= 1");
+  const std::string dir = std::filesystem::absolute(outputDir).lexically_normal().string();
+  std::filesystem::create_directories(dir + "/slurm");
+  const std::vector<std::string> chunks = chunkRunLists(pendingRuns, options.runsPerTask);
+  std::string lines;
+  for (const std::string& c : chunks) lines += c + "\n";
+  writeFileAtomically(dir + "/slurm/chunks.txt", lines);
+  SlurmSubmission sub;
+  sub.arrayTasks = chunks.size();
+  sub.script = dir + "/slurm/array.sh";
+  writeFileAtomically(sub.script, batchScript(dir, sweepTool, chunks.size(), options));
+  chmod(sub.script.c_str(), 0755);
+  std::vector<std::string> args{options.sbatch, "--parsable"};
+  if (options.wait) args.push_back("--wait");
+  args.push_back(sub.script);
+  std::string out;
+  const std::string errorFile = dir + "/slurm/sbatch.err";
+  const int rc = runCapturing(args, errorFile, out);
+  std::stringstream err;
+  err << std::ifstream(errorFile).rdbuf();
+  // --parsable prints "jobid" or "jobid;cluster" first.
+  const std::string first = out.substr(0, out.find_first_of(";\n"));
+  if (first.empty() || first.find_first_not_of("0123456789") != std::string::npos)
+    throw Error("sbatch did not submit " + sub.script + ": " + err.str() + out);
+  sub.jobId = first;
+  if (rc != 0)
+    throw Error("Slurm job " + sub.jobId + " ended with a failed array task (sbatch exit " + std::to_string(rc) +
+                "); logs in " + dir + "/slurm/; rerun the sweep to redo what is missing");
+  return sub;
+}
+
+}  // namespace emusim
