@@ -6,6 +6,7 @@
 #include "emusim/suitmodel/SuitDefinition.h"
 
 #include <filesystem>
+#include <map>
 #include <vector>
 
 namespace emusim {
@@ -18,15 +19,18 @@ std::string sideless(const std::string& suitJoint) {
   return suitJoint.rfind("r_", 0) == 0 || suitJoint.rfind("l_", 0) == 0 ? suitJoint.substr(2) : suitJoint;
 }
 
-// Copies a loop file the suit names into `folder` (once), keeping its name; returns the name.
-std::string copyBeside(const fs::path& suitFolder, const std::string& file, const fs::path& folder,
-                       const std::vector<std::string>& reserved) {
+// The name a loop file the suit names gets in `folder`; one name, one source file.
+std::string copyName(const fs::path& suitFolder, const std::string& file, const std::vector<std::string>& reserved,
+                     std::map<std::string, fs::path>& copies) {
   if (file.empty()) return file;
-  const fs::path source = suitFolder / file;
+  const fs::path source = (suitFolder / file).lexically_normal();
   const std::string name = source.filename().string();
   for (const std::string& r : reserved)
     if (name == r) throw Error(source.string() + ": has the name of an identified file; rename it in the suit file");
-  if (!fs::exists(folder / name)) fs::copy_file(source, folder / name);
+  const auto [it, inserted] = copies.emplace(name, source);
+  if (!inserted && it->second != source)
+    throw Error(source.string() + " and " + it->second.string() + " would both be copied as " + name +
+                "; rename one in the suit file");
   return name;
 }
 
@@ -53,6 +57,7 @@ bool writeSuitFileWithIdentifiedJoint(const std::string& suitFile, const std::st
   text += "\n";
   const fs::path suitFolder = fs::path(suitFile).parent_path();
   const std::vector<std::string> reserved{majorLoopFile, reversalCurveFile, "suit.csv"};
+  std::map<std::string, fs::path> copies;  // every row is checked before anything is copied
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     std::vector<std::string> row;
     for (std::size_t c = 0; c < table.header().size(); ++c) row.push_back(table.text(r, c));
@@ -61,8 +66,8 @@ bool writeSuitFileWithIdentifiedJoint(const std::string& suitFile, const std::st
       row[loopCol] = majorLoopFile;
       row[curvesCol] = reversalCurveFile;
     } else {
-      row[loopCol] = copyBeside(suitFolder, row[loopCol], folder, reserved);
-      row[curvesCol] = copyBeside(suitFolder, row[curvesCol], folder, reserved);
+      row[loopCol] = copyName(suitFolder, row[loopCol], reserved, copies);
+      row[curvesCol] = copyName(suitFolder, row[curvesCol], reserved, copies);
     }
     for (std::size_t c = 0; c < row.size(); ++c) {
       if (row[c].find_first_of(",\"\n") != std::string::npos)
@@ -71,6 +76,8 @@ bool writeSuitFileWithIdentifiedJoint(const std::string& suitFile, const std::st
     }
     text += "\n";
   }
+  for (const auto& [name, source] : copies)
+    if (!fs::exists(fs::path(folder) / name)) fs::copy_file(source, fs::path(folder) / name);
   const std::string out = (fs::path(folder) / "suit.csv").string();
   writeFileAtomically(out, text);
   SuitDefinition::readFile(out);  // the written suit must read back

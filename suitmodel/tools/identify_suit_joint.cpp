@@ -155,14 +155,21 @@ void drawFigure(const std::string& folder, const std::string& joint) {
     throw emusim::Error("the figure script failed (" + script + "); nothing written (use --no-figure to skip the figure)");
 }
 
+fs::path withoutTrailingSeparator(const fs::path& p) {
+  std::string s = p.lexically_normal().string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  return s;
+}
+
 // The files go to a scratch folder beside DIR; only a complete set is moved into DIR.
 class ScratchFolder {
 public:
-  explicit ScratchFolder(const fs::path& target) : target_(target) {
+  // "DIR/" names DIR: without the trailing separator its filename() would be empty.
+  explicit ScratchFolder(const fs::path& target) : target_(withoutTrailingSeparator(target)) {
     std::error_code ec;
-    if (fs::exists(target, ec) && !fs::is_directory(target, ec))
-      throw emusim::Error(target.string() + " exists and is not a folder");
-    path_ = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
+    if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
+      throw emusim::Error(target_.string() + " exists and is not a folder");
+    path_ = target_.parent_path() / (target_.filename().string() + ".partial-" + std::to_string(::getpid()));
     fs::remove_all(path_, ec);
     // Not create_directories: a missing parent is the user's typo, and nothing may be written.
     if (!fs::create_directory(path_, ec))

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -27,14 +28,12 @@ std::string shellQuoted(const std::string& text) {
   return q + "'";
 }
 
-std::string batchScript(const std::string& dir, const std::string& tool, std::size_t tasks, const SlurmOptions& o) {
+std::string batchScript(const std::string& dir, const std::string& tool, const SlurmOptions& o) {
   std::string s = "#!/bin/bash\n# Written by emusim_sweep --engine slurm: one array task per line of chunks.txt.\n";
   s += "#SBATCH --job-name=emusim_sweep\n";
-  s += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
+  // The array, the log path and the partition are sbatch arguments (no shell, no quoting).
   s += "#SBATCH --cpus-per-task=" + std::to_string(o.cpusPerTask) + "\n";
-  s += "#SBATCH --output=" + dir + "/slurm/%A_%a.out\n";
   s += "#SBATCH --requeue\n";
-  if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   s += "set -euo pipefail\n";
   s += "runs=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + shellQuoted(dir + "/slurm/chunks.txt") + ")\n";
   s += "exec " + shellQuoted(tool) + " --output " + shellQuoted(dir) + " --runs \"$runs\" --jobs " +
@@ -99,9 +98,18 @@ SlurmSubmission submitSlurmSweep(const std::string& outputDir, const std::vector
   SlurmSubmission sub;
   sub.arrayTasks = chunks.size();
   sub.script = dir + "/slurm/array.sh";
-  writeFileAtomically(sub.script, batchScript(dir, sweepTool, chunks.size(), options));
+  writeFileAtomically(sub.script, batchScript(dir, sweepTool, options));
   chmod(sub.script.c_str(), 0755);
-  std::vector<std::string> args{options.sbatch, "--parsable"};
+  for (char c : options.partition)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.' && c != ',')
+      throw Error("slurm engine: a partition name has letters, digits and _ - . , only, got '" + options.partition + "'");
+  // sbatch reads '%' in --output as a pattern: a literal one in DIR is written "\\%".
+  std::string logDir;
+  for (char c : dir + "/slurm") logDir += c == '%' ? std::string("\\%") : std::string(1, c);
+  std::string array = "--array=0-" + std::to_string(chunks.size() - 1);
+  if (options.maxRunning > 0) array += "%" + std::to_string(options.maxRunning);
+  std::vector<std::string> args{options.sbatch, "--parsable", array, "--output=" + logDir + "/%A_%a.out"};
+  if (!options.partition.empty()) args.push_back("--partition=" + options.partition);
   if (options.wait) args.push_back("--wait");
   args.push_back(sub.script);
   std::string out;

@@ -117,7 +117,8 @@ SweepCollectStats collectSweep(const std::string& dir) {
   writeFileAtomically(dir + "/sweep.csv", t.sweep);
   writeFileAtomically(dir + "/headline.csv", t.headline);
   writeFileAtomically(dir + "/findings.csv", t.findings);
-  if (m.oneAtATime && baselineOk) writeRobustness(dir, t.sensitivity);
+  // Robustness is a statement over every variant: only when every run is ok.
+  if (m.oneAtATime && baselineOk && stats.ok == stats.runs) writeRobustness(dir, t.sensitivity);
   return stats;
 }
 

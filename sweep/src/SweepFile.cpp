@@ -28,10 +28,14 @@ double parseNumber(const std::string& text) {
 }
 
 // A range's k-th value, rounded to 12 significant digits so that 0.1 steps give 0.3, not
-// 0.30000000000000004 (the values are written to the manifest and the CSV as they are).
+// 0.30000000000000004 (the values are written to the manifest and the CSV as they are). A value
+// within 1e-9 steps of 0 is 0: -0.15 + 3 * 0.05 is 2.8e-17 in floating point, and 0 here is the
+// task's own value (a grasp offset of 0 is the thesis's grasp, bit for bit).
 double rangeValue(double start, double step, std::size_t k) {
+  const double v = start + static_cast<double>(k) * step;
+  if (std::abs(v) < 1e-9 * std::abs(step)) return 0.0;
   char b[40];
-  std::snprintf(b, sizeof b, "%.12g", start + static_cast<double>(k) * step);
+  std::snprintf(b, sizeof b, "%.12g", v);
   return std::strtod(b, nullptr);
 }
 

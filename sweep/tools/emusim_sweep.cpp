@@ -28,7 +28,7 @@ using emusim::UsageError;
 const char* kUsage =
     "usage: emusim_sweep --sweep FILE --output DIR [--jobs N] [--engine local]   prepare, run every run, collect\n"
     "       emusim_sweep --sweep FILE --output DIR --engine slurm [--runs-per-task N] [--cpus-per-task N]\n"
-    "                    [--partition P] [--no-wait]     the same as a Slurm job array (sbatch; SLURM_CONF as usual)\n"
+    "                    [--partition P] [--max-running N] [--no-wait]   the same as a Slurm job array (sbatch)\n"
     "       emusim_sweep --sweep FILE --output DIR --prepare                     validate, expand, write DIR; run nothing\n"
     "       emusim_sweep --output DIR --runs A-B [--jobs N]                      run runs A..B of a prepared DIR\n"
     "       emusim_sweep --collect DIR                                           DIR/sweep.csv from the run folders\n"
@@ -38,7 +38,8 @@ const char* kUsage =
     "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n"
     "  --runs-per-task N  slurm: runs per array task (default 1)\n"
     "  --cpus-per-task N  slurm: CPUs (and threads) per array task (default 1)\n"
-    "  --no-wait          slurm: return once submitted (then: emusim_sweep --collect DIR)\n";
+    "  --no-wait          slurm: return once submitted (then: emusim_sweep --collect DIR)\n"
+    "  --max-running N    slurm: at most N array tasks at once (--array=...%N)\n";
 
 struct Arguments {
   std::string sweep, output, collect, engine = "local";
@@ -80,7 +81,7 @@ void checkModes(const Arguments& a) {
   if (!a.haveRuns && a.sweep.empty()) throw UsageError{"--sweep FILE is required"};
   if (a.engine != "local" && a.engine != "slurm") throw UsageError{"unknown --engine '" + a.engine + "' (local or slurm)"};
   if (a.slurmOption && (a.engine != "slurm" || a.haveRuns || a.prepare))
-    throw UsageError{"--runs-per-task, --cpus-per-task, --partition and --no-wait need --engine slurm"};
+    throw UsageError{"--runs-per-task, --cpus-per-task, --partition, --max-running and --no-wait need --engine slurm"};
 }
 
 Arguments parse(int argc, char** argv) {
@@ -105,6 +106,7 @@ Arguments parse(int argc, char** argv) {
     else if (f == "--cpus-per-task") { a.slurm.cpusPerTask = positive(f, value(), 64); a.slurmOption = true; }
     else if (f == "--partition") { a.slurm.partition = value(); a.slurmOption = true; }
     else if (f == "--no-wait") { a.slurm.wait = false; a.slurmOption = true; }
+    else if (f == "--max-running") { a.slurm.maxRunning = static_cast<std::size_t>(positive(f, value(), 100000)); a.slurmOption = true; }
     else throw UsageError{"unknown option '" + f + "'"};
   }
   checkModes(a);

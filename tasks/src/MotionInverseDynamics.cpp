@@ -74,6 +74,8 @@ MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTraject
     for (SimTK::ConstraintIndex cx : model_.getLoopClosureConstraints()) {
       const SimTK::Vector err = matter.getConstraint(cx).getPositionErrorsAsVector(s);
       for (int e = 0; e < err.size(); ++e) r.maxLoopClosureError = std::max(r.maxLoopClosureError, std::abs(err[e]));
+      const SimTK::Vector rate = matter.getConstraint(cx).getVelocityErrorsAsVector(s);
+      for (int e = 0; e < rate.size(); ++e) r.maxLoopClosureSpeedError = std::max(r.maxLoopClosureSpeedError, std::abs(rate[e]));
     }
     mobility.setToZero();
     if (includePassive_)

@@ -69,6 +69,9 @@ PayloadParameters payloadParameters(const TaskFile& f) {
   p.graspOffsetX_m = f.number("grasp_offset_x", 0.0);
   p.graspOffsetY_m = f.number("grasp_offset_y", 0.0);
   if (f.has("path_waypoints")) {
+    // A waypoint file is the whole path: a distance or duration beside it would be ignored.
+    for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
+      if (f.has(n)) throw Error(f.path() + ": '" + n + "' has no effect beside path_waypoints (the waypoint file is the whole path)");
     p.path = PayloadPath::fromWaypointFile(f.filePath("path_waypoints"));
   } else {
     for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})

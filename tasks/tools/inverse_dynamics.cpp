@@ -17,6 +17,7 @@
 #include "emusim/tasks/MotionInverseDynamics.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -99,6 +100,7 @@ Arguments parseArguments(int argc, char** argv) {
   if (a.feet != "both" && a.feet != "right") throw UsageError{"--feet expects both or right, got '" + a.feet + "'"};
   if (a.feet == "right" && !a.loopClosures.empty()) throw UsageError{"--loop-closures needs --feet both"};
   if (!a.summary.empty() && !a.suit) throw UsageError{"--summary needs --suit (it compares suited and unsuited)"};
+  if (!a.summary.empty() && a.summary == a.output) throw UsageError{"--summary and --output name the same file"};
   if (a.suit && a.summary.empty()) {
     const std::string stem = a.output.size() > 4 && a.output.compare(a.output.size() - 4, 4, ".sto") == 0
                                  ? a.output.substr(0, a.output.size() - 4) : a.output;
@@ -131,6 +133,9 @@ std::unique_ptr<emusim::HumanModel> buildModel(const Arguments& a, const emusim:
 // restraint: its torques would be meaningless. 1 mm (or 1 mrad) is far above what a simulation
 // records (1e-9) and below a real mismatch of segment lengths.
 constexpr double kLoopClosureTolerance = 1e-3;
+// The same for the speeds (recorded, or the spline's): 1 cm/s (or 0.01 rad/s) is far above a
+// simulation's (observed 1e-7 on the Spartan task's motion) and below a real mismatch.
+constexpr double kLoopClosureSpeedTolerance = 1e-2;
 
 emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusim::HumanModel& model,
                                                  std::vector<emusim::SuitJoint> suitJoints,
@@ -141,6 +146,10 @@ emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusi
     throw emusim::Error(a.kinematics + ": the motion does not keep both feet in the foot restraint: the loop closure is off by " +
                         emusim::formatFullPrecision(r.maxLoopClosureError) + " (m or rad; tolerance 1e-3); use --feet right " +
                         "if only the right foot is fixed");
+  if (r.maxLoopClosureSpeedError > kLoopClosureSpeedTolerance)
+    throw emusim::Error(a.kinematics + ": the motion's speeds do not keep both feet in the foot restraint: the loop closure's " +
+                        "velocity error is " + emusim::formatFullPrecision(r.maxLoopClosureSpeedError) +
+                        " (m/s or rad/s; tolerance 1e-2); use --feet right if only the right foot is fixed");
   for (std::size_t f = 0; f < r.moment.size(); ++f)
     for (std::size_t c = 0; c < r.moment[f].size(); ++c)
       emusim::checkResultFinite(r.moment[f][c], "generalized force at coordinate '" + model.getCoordinates()[c].name +
@@ -156,7 +165,9 @@ emusim::StorageTable momentTable(const Arguments& a, const emusim::HumanModel& m
   out.description = {
       "Generalized forces from emusim inverse_dynamics: N m for rotational (_moment), N for translational (_force) coordinates.",
       "urdf=" + a.urdf, "kinematics=" + a.kinematics, "gravity_m_per_s2=" + a.gravityText,
-      "feet=" + a.feet + (a.feet == "both" ? " (loop closures share the load; minimum sum of squared joint torques)" : " (URDF tree)"),
+      "feet=" + a.feet + (a.feet == "both" ? " (loop closures share the load; minimum sum of squared joint torques)" : " (URDF tree)") +
+          " loop_closure_max_error=" + emusim::formatFullPrecision(r.maxLoopClosureError) +
+          " loop_closure_max_speed_error=" + emusim::formatFullPrecision(r.maxLoopClosureSpeedError),
       std::string("suit=") + (a.suit ? "mass and joint torques" : "none") + " passive=" + (a.passive ? "load" : "none"),
       "speeds_from_spline=" + std::to_string(traj.speedsFromSpline) + " accelerations_from_spline=" +
           std::to_string(traj.accelerationsFromSpline) + " (quintic GCV smoothing spline, SimTK::SplineFitter)"};
@@ -236,8 +247,14 @@ int run(int argc, char** argv) {
     const std::unique_ptr<emusim::HumanModel> unsuitedModel = buildModel(a, urdf, false);
     summary = summaryCsv(*model, traj, solveChecked(a, *unsuitedModel, {}, traj), result);
   }
-  momentTable(a, *model, traj, result).writeFile(a.output);
+  // Both files or neither: the summary first, removed again if the table cannot be written.
   if (a.suit) emusim::writeFileAtomically(a.summary, summary);
+  try {
+    momentTable(a, *model, traj, result).writeFile(a.output);
+  } catch (...) {
+    if (a.suit) std::remove(a.summary.c_str());
+    throw;
+  }
   return 0;
 }
 

@@ -35,19 +35,23 @@ grep -q "Slurm job [0-9]*: 6 array tasks" "$work/slurm.log"
 cmp "$work/local/sweep.csv" "$work/slurm/sweep.csv"
 echo "slurm engine: sweep.csv equals the local engine's"
 
-# Kill midway: submit without waiting, cancel once 3 runs are complete.
-"$sweep_tool" --sweep "$work/sweep.csv" --output "$work/killed" --engine slurm --runs-per-task 2 --no-wait > "$work/killed.log"
+# Kill midway: submit without waiting, one array task at a time (so the cancel lands with most
+# runs still to go, however fast the machine), cancel once 3 runs are complete. The folder's
+# name has a space, a quote and a '%' (paths reach sbatch and the script quoted).
+killed="$work/killed 50% o'k"
+"$sweep_tool" --sweep "$work/sweep.csv" --output "$killed" --engine slurm --runs-per-task 1 --max-running 1 --no-wait > "$work/killed.log"
 job=$(sed -n 's/.*Slurm job \([0-9]*\).*/\1/p' "$work/killed.log" | head -1)
 [[ -n "$job" ]] || { echo "no job id in: $(cat "$work/killed.log")"; exit 1; }
-complete() { find "$work/killed/runs" -name DONE 2> /dev/null | wc -l; }
+complete() { find "$killed/runs" -name DONE 2> /dev/null | wc -l; }
 for _ in $(seq 600); do (( $(complete) >= 3 )) && break; sleep 0.1; done
 scancel "$job"
 for _ in $(seq 300); do [[ -z "$(squeue -h -j "$job" 2> /dev/null)" ]] && break; sleep 0.2; done
 done_before=$(complete)
 echo "cancelled job $job with $done_before of 24 runs complete"
 (( done_before >= 3 && done_before < 24 )) || { echo "the cancel came too late or too early ($done_before runs)"; exit 1; }
-"$sweep_tool" --sweep "$work/sweep.csv" --output "$work/killed" --engine slurm --runs-per-task 2 > "$work/resumed.log"
+"$sweep_tool" --sweep "$work/sweep.csv" --output "$killed" --engine slurm --runs-per-task 2 > "$work/resumed.log"
 cat "$work/resumed.log"
 grep -q "($done_before complete, skipped)" "$work/resumed.log"
-cmp "$work/local/sweep.csv" "$work/killed/sweep.csv"
+cmp "$work/local/sweep.csv" "$killed/sweep.csv"
+ls "$killed/slurm/"*_*.out > /dev/null  # the array tasks' logs landed in the folder with the '%' 
 echo "slurm engine: resumed after scancel, sweep.csv equals the local engine's"

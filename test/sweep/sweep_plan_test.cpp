@@ -47,6 +47,7 @@ TEST_CASE("a range includes its stop and gives clean decimal values") {
   const std::vector<double> v = emusim::parseSweepValues("0:0.1:0.3");
   REQUIRE(v == std::vector<double>{0, 0.1, 0.2, 0.3});
   CHECK(emusim::parseSweepValues("-0.15:0.05:0.15").size() == 7);
+  CHECK(emusim::parseSweepValues("-0.15:0.05:0.15")[3] == 0.0);  // exactly: 0 is the task's own value
   CHECK(emusim::parseSweepValues("5:1:5") == std::vector<double>{5});
   CHECK(emusim::parseSweepValues("3:-1:1") == std::vector<double>{3, 2, 1});
   CHECK_THROWS_WITH(emusim::parseSweepValues("0:0.3:1"), Catch::Contains("whole number"));

@@ -60,7 +60,7 @@ TEST_CASE("the workspace map's unreachable cells are the reach check's") {
   const std::string out = dir + "/map";
   const emusim::PreparedSweep prepared = emusim::prepareSweep(mapSweepForTest(dir), out);
   const std::size_t n = prepared.manifest.runs.size();
-  REQUIRE(n == 25);
+  REQUIRE(n == 49);  // the shipped map's 7 x 7 grid
   emusim::runSweepRuns(out, 0, n - 1, 2);
   emusim::collectSweep(out);
   const emusim::CsvTable t = emusim::CsvTable::readFile(out + "/sweep.csv");

@@ -2,6 +2,7 @@
 // energy balance, convergence with the recording interval, symmetry, bad options.
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/JointWork.h"
+#include "emusim/tasks/ModelScaling.h"
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/TaskRunner.h"
 #include "emusim/tasks/StudyFiles.h"
@@ -281,4 +282,36 @@ TEST_CASE("Bad task options are rejected clearly") {
   o = PayloadTaskOptions{};
   o.postureFile = "/nonexistent/posture.xml";
   CHECK_THROWS_AS(build(o), Error);
+}
+
+TEST_CASE("A grasp offset moves the hands by the offset; the rigid lower body stays at the posture") {
+  const SimTK::Vec3 offset(-0.1, 0.05, 0);  // 10 cm nearer the astronaut, 5 cm higher: within reach
+  PayloadTaskOptions base;
+  base.condition.lowerBody = LowerBody::Rigid;
+  base.condition.suited = false;
+  PayloadTaskOptions moved = base;
+  moved.payload.graspOffsetX_m = offset[0];
+  moved.payload.graspOffsetY_m = offset[1];
+  std::shared_ptr<const Task> t0, t1;
+  const auto r0 = build(base, t0), r1 = build(moved, t1);
+  const SimTK::State s0 = r0->stateAtStart(), s1 = r1->stateAtStart();
+  const HumanModel& m0 = r0->scene().human();
+  const HumanModel& m1 = r1->scene().human();
+  r0->scene().system().realize(s0, SimTK::Stage::Position);
+  r1->scene().system().realize(s1, SimTK::Stage::Position);
+  // The payload keeps its orientation (the Assembler's Euler-angle State once rolled it 1 rad).
+  const SimTK::MobilizedBody& payload = r1->scene().matter().getMobilizedBody(r1->scene().drive().body);
+  CHECK(payload.getBodyRotation(s1).convertRotationToBodyFixedXYZ().norm() < 1e-12);
+  for (const char* hand : {"r_hand", "l_hand"}) {
+    const SimTK::Vec3 p0 = m0.getBody(hand).findMassCenterLocationInGround(s0);
+    const SimTK::Vec3 p1 = m1.getBody(hand).findMassCenterLocationInGround(s1);
+    // The assembly's tolerance is far below a micrometre; the grasp weld then holds the hand.
+    INFO(hand << " moved by " << p1 - p0);
+    CHECK((p1 - p0 - offset).norm() < 1e-6);
+  }
+  // The locked lower body is where the posture puts it (Simbody's Assembler once returned it at 0).
+  for (const HumanModel::Coordinate& c : m1.getCoordinates())
+    if (isLowerBodyCoordinate(c.name)) CHECK(s1.getQ()[c.q] == Approx(s0.getQ()[c.q]).margin(1e-12));
+  // And the arms did move to reach the new grasp.
+  CHECK(std::abs(m1.getQ(s1, "r_elbow_flexion") - m0.getQ(s0, "r_elbow_flexion")) > 0.05);
 }

@@ -26,7 +26,7 @@
 // 5. Width regularised so that width / (angle - min)^q does not increase, q = min(p, 2): the
 //    validity condition of the power-law family for p and for the default exponent, so the
 //    major-loop file alone is also a valid model.
-// 6. Family -> TransitionFamily::fromCurves -> EverettSurface (validity rule checked).
+// 6. Family (TransitionFamily::generate with the fitted p) -> EverettSurface::fromFamily (validity rule checked).
 #include "emusim/suitmodel/DynamometerRecording.h"
 #include "emusim/suitmodel/EverettSurface.h"
 #include "emusim/suitmodel/IdentificationOptions.h"

@@ -16,7 +16,8 @@ struct SlurmOptions {
   std::size_t runsPerTask = 1;  // runs per array task (chunk size), >= 1
   bool wait = true;             // sbatch --wait: return when the whole array has finished
   int cpusPerTask = 1;          // --cpus-per-task, and the threads each array task uses
-  std::string partition;        // --partition; empty: the cluster's default
+  std::string partition;        // --partition; empty: the cluster's default ([A-Za-z0-9_.,-] only)
+  std::size_t maxRunning = 0;   // array tasks running at once (--array=...%N); 0: as Slurm schedules
   std::string sbatch = "sbatch";
 };
 

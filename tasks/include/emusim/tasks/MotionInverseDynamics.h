@@ -27,6 +27,7 @@ struct MotionInverseDynamicsResult {
   std::vector<int> suitCoordinate;      // per suit joint: its index in the model's coordinates
   std::vector<SuitJointSeries> suit;    // per suit joint, in the order given
   double maxLoopClosureError = 0;       // largest constraint position error of the recorded motion (m or rad)
+  double maxLoopClosureSpeedError = 0;  // ... and velocity error, with the recorded or spline speeds (m/s or rad/s)
   double maxUnbalanced = 0;             // largest generalized force the split left unbalanced (0 when all are actuated)
 };
 

@@ -23,11 +23,13 @@ public:
   }
 
 private:
-  // q = (quaternion w, x, y, z; translation x, y, z), or its derivatives (w term 0): a Free
-  // mobilizer with quaternions, Simbody's default (not one switched to Euler angles).
+  // q = (quaternion w, x, y, z; translation x, y, z), or its derivatives (w term 0), for a Free
+  // mobilizer with quaternions (nq = 7), Simbody's default; or (three Euler angles; translation)
+  // (nq = 6) in a State that uses Euler angles, as the Assembler's own State does: there the
+  // identity orientation is all angles 0 (writing w = 1 there rolled the payload by 1 rad).
   static void fill(int nq, SimTK::Real* q, const SimTK::Vec3& p, double w) {
     for (int i = 0; i < nq; ++i) q[i] = 0;
-    q[0] = w;
+    if (nq == 7) q[0] = w;
     for (int i = 0; i < 3; ++i) q[nq - 3 + i] = p[i];
   }
   PayloadPath path_;
