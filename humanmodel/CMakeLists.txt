@@ -11,6 +11,7 @@ emusim_add_library(humanmodel
     src/EmuMassProperties.cpp
     src/HumanModel.cpp
     src/InverseDynamicsSolver.cpp
+    src/JointRangeCheck.cpp
     src/KinematicsTable.cpp
     src/LoopClosure.cpp
     src/PassiveJointForce.cpp

@@ -15,7 +15,9 @@ emusim_add_library(tasks
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
     src/PayloadTranslationTask.cpp
+    src/ResultValidity.cpp
     src/SceneBuilder.cpp
+    src/SceneAssembly.cpp
     src/SceneFinalize.cpp
     src/SensitivityStudy.cpp
     src/StaticEquilibrium.cpp

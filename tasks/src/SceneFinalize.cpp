@@ -1,8 +1,9 @@
-// SceneBuilder::finalize: assembly of the initial posture, the rigid condition's locks, the
-// suit's initial histories and the equilibrium start.
+// SceneBuilder::finalize: the rigid condition's locks, the suit's initial histories and the
+// equilibrium start (the assembly itself: SceneAssembly.cpp).
 #include "emusim/tasks/SceneBuilder.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/humanmodel/JointRangeCheck.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
 
 #include <algorithm>
@@ -33,6 +34,9 @@ std::unique_ptr<const Scene> SceneBuilder::finalize() {
   // posed by the task's hand path and holds, as the thesis's rigid inverse kinematics did.
   const bool settle = condition().lowerBody == LowerBody::Compliant || scene_->holds_.empty();
   if (options_.equilibriumStart && settle) settleToEquilibrium();
+  // The equilibrium may press a joint into its (compliant) passive stop, within the allowance.
+  if (const auto v = JointRangeCheck(m).check(scene_->initial_, JointRangeCheck::kStopAllowance_rad))
+    throw Error(what() + ": the equilibrium start is out of range: " + v->message());
   m.getSystem().realize(scene_->initial_, SimTK::Stage::Position);
   const SimTK::MobilizedBody& driven = m.getMatter().getMobilizedBody(scene_->drive_.body);
   scene_->driveStart_G = driven.getBodyOriginLocation(scene_->initial_);
@@ -41,46 +45,6 @@ std::unique_ptr<const Scene> SceneBuilder::finalize() {
   scene_->driveStartAngle_ = driven.getNumQ(scene_->initial_) == 1 ? driven.getOneQ(scene_->initial_, 0) : 0.0;
   scene_->sceneWall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return std::unique_ptr<const Scene>(scene_.release());
-}
-
-void SceneBuilder::assemble() {
-  const HumanModel& m = scene_->human();
-  SimTK::State& s = scene_->initial_;
-  s = m.getDefaultState();
-  for (const HumanModel::Coordinate& c : m.getCoordinates())
-    if (c.hasScalarQ) s.updQ()[c.q] = postureQ_[c.q];
-  lockForCondition(s);
-  m.getSystem().realize(s, SimTK::Stage::Position);
-  // The Assembler does not keep a State-locked mobilizer where it is (it returns the rigid
-  // condition's locked joints at 0 whenever it has work to do, e.g. a grasp away from the
-  // posture's hands, PayloadParameters::graspOffset): they are unlocked for the assembly, kept at
-  // the posture by the Assembler's own lock, and locked again there.
-  for (SimTK::MobilizedBodyIndex b : scene_->locked_) m.getMatter().getMobilizedBody(b).unlock(s);
-  try {
-    SimTK::Assembler assembler(m.getSystem());
-    for (SimTK::MobilizedBodyIndex b : scene_->locked_) assembler.lockMobilizer(b);
-    assembler.setErrorTolerance(1e-10);
-    assembler.setAccuracy(1e-10);
-    assembler.assemble(s);
-  } catch (const std::exception& e) {
-    throw Error(what() + ": assembly failed (the hands cannot be placed at the task's start): " + e.what());
-  }
-  for (SimTK::MobilizedBodyIndex b : scene_->locked_) m.getMatter().getMobilizedBody(b).lock(s, SimTK::Motion::Position);
-  m.getSystem().realize(s, SimTK::Stage::Position);
-  // A weld's errors are 3 rotations (rad) then 3 translations (m); a ball's, 3 translations.
-  double position_m = 0, rotation_rad = 0;
-  for (SimTK::ConstraintIndex cx : scene_->grasps_) {
-    const SimTK::Vector err = m.getMatter().getConstraint(cx).getPositionErrorsAsVector(s);
-    const int n = err.size();
-    position_m = std::max(position_m, SimTK::Vec3(err[n - 3], err[n - 2], err[n - 1]).norm());
-    if (n == 6) rotation_rad = std::max(rotation_rad, SimTK::Vec3(err[0], err[1], err[2]).norm());
-  }
-  if (position_m > 1e-8 || rotation_rad > 1e-8) {
-    std::ostringstream t;
-    t.precision(4);
-    t << position_m * 1e3 << " mm and " << rotation_rad << " rad";
-    throw Error(what() + ": assembly left a hand " + t.str() + " from its grasp (unreachable start?)");
-  }
 }
 
 // Rigid lower body: ankles, knees, hips and lumbar locked (their mobilizers). The

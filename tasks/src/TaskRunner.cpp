@@ -3,6 +3,7 @@
 #include "FrameStepper.h"
 #include "TaskSnapshot.h"
 #include "emusim/foundation/Error.h"
+#include "emusim/tasks/ResultValidity.h"
 
 #include <chrono>
 #include <cmath>
@@ -68,6 +69,9 @@ TaskResult TaskRunner::run(const std::function<void(double)>& progress) const {
   const auto wall2 = std::chrono::steady_clock::now();
   r.simulationWall_s = std::chrono::duration<double>(wall1 - wall0).count();
   r.inverseDynamicsWall_s = std::chrono::duration<double>(wall2 - wall1).count();
+  const ResultValidity v = assessValidity(r, JointRangeCheck(scene_->human()));
+  r.validity = v.checks;
+  if (options_.refuseInvalid && !v.valid()) throw Error(v.failure(taskName_, r.condition));
   return r;
 }
 

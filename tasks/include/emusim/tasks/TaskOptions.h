@@ -24,6 +24,10 @@ struct TaskOptions {
   // the coordinates not locked settle the same way, unless the task holds some (the Spartan
   // task's rigid arms are posed by the hand path and the holds: no effect there).
   bool equilibriumStart = true;
+  // A run that fails a validity check (ResultValidity.h: a joint out of range, a residual over
+  // its tolerance) is an error (default). false: the run returns it with its failed verdicts in
+  // TaskResult::validity, for diagnosis only.
+  bool refuseInvalid = true;
   std::string postureFile;          // empty: models/astronaut/initial_posture.xml
   std::string suitFile;             // empty: models/emu/suit.csv
   ModelScaling scaling;             // estimated parameters as in the files by default

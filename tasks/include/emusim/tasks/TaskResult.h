@@ -3,6 +3,8 @@
 // the reported points and the self-checks, frame by frame, in the human model's coordinate
 // order. SI units (rad, rad/s, N m, m, s). Writers, reports and plots take this type, whatever
 // the task.
+#include "emusim/tasks/ValidityCheck.h"
+
 #include <string>
 #include <vector>
 
@@ -47,6 +49,8 @@ struct TaskResult {
   std::vector<std::string> suitJoints, suitJointCoordinates;
   std::vector<std::vector<double>> suitAngle_rad, suitAngleRate_radPerS, suitHysteresisTorque_Nm,
       suitDampingTorque_Nm, suitJointWork_J;
+  // The run's validity checks (ResultValidity.h), each with its tolerance and verdict.
+  std::vector<ValidityCheck> validity;
   // Start posture minus the file's initial posture, per coordinate (rad; see equilibriumStart).
   std::vector<double> startShift_rad;
   int integratorSteps = 0;

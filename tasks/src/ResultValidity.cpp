@@ -1,0 +1,62 @@
+#include "emusim/tasks/ResultValidity.h"
+
+#include "emusim/foundation/Units.h"
+#include "emusim/tasks/EnergyBalance.h"
+#include "emusim/tasks/TaskWork.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace emusim {
+
+namespace {
+// The largest |x|; NaN if any x is NaN (a NaN must fail, not vanish in a max).
+double worst(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) {
+    if (std::isnan(x)) return x;
+    m = std::max(m, std::abs(x));
+  }
+  return m;
+}
+}  // namespace
+
+bool ResultValidity::valid() const {
+  return std::all_of(checks.begin(), checks.end(), [](const ValidityCheck& c) { return c.pass(); });
+}
+
+std::string ResultValidity::failure(const std::string& task, const std::string& condition) const {
+  if (valid()) return "";
+  std::ostringstream m;
+  m.precision(4);
+  m << "invalid result of task " << task << " " << condition << ":";
+  const char* sep = " ";
+  for (const ValidityCheck& c : checks)
+    if (!c.pass()) {
+      m << sep << c.name << " = " << c.value << " exceeds its tolerance " << c.tolerance;
+      sep = "; ";
+    }
+  if (!rangeViolation.empty()) m << "; first out of range: " << rangeViolation;
+  return m.str();
+}
+
+ResultValidity assessValidity(const TaskResult& r, const JointRangeCheck& ranges) {
+  using T = ValidityTolerances;
+  ResultValidity v;
+  const double excess_deg = ranges.maxExcess_rad(r.coordinates, r.q_rad) * kDegPerRad;
+  if (const auto first = ranges.check(r.coordinates, r.time_s, r.q_rad, JointRangeCheck::kStopAllowance_rad))
+    v.rangeViolation = first->message();
+  v.checks.push_back({"max_range_excess_deg", excess_deg, T::rangeExcess_deg});
+  v.checks.push_back({"max_grasp_error_m", worst(r.graspError_m), T::graspError_m});
+  v.checks.push_back({"max_constraint_error", worst(r.constraintError), T::constraintError});
+  v.checks.push_back({"max_unactuated_residual", worst(r.unactuatedResidual), T::unactuatedResidual});
+  double work_J = 0;
+  for (std::size_t i = 0; i < r.coordinates.size(); ++i) work_J += coordinateWork(r, i).work_J;
+  const EnergyBalance e = calcEnergyBalance(r);
+  v.checks.push_back({"abs_energy_residual_J", std::abs(e.residual_J),
+                      std::max(T::energyResidualFloor_J, T::energyResidualFraction * work_J)});
+  return v;
+}
+
+}  // namespace emusim
