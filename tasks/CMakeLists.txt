@@ -34,6 +34,7 @@ emusim_add_library(tasks
     src/TaskOptions.cpp
     src/TaskRunner.cpp
     src/TaskWork.cpp
+    src/UnitDirection.cpp
   DEPENDS emusim::humanmodel emusim::suitjoint
   SIMBODY)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -36,7 +36,7 @@ std::string addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const
   if (status == "missing") {
     for (const std::string& c : m.conditions) {
       std::vector<std::string> row = prefix;
-      row.insert(row.end(), {c, "missing", "", "", "", "", "", "", "", "", ""});
+      row.insert(row.end(), {c, "missing", "", "", "", "", "", "", "", "", "", "", ""});
       t.sweep += csvRow(row);
     }
     return status;
@@ -96,7 +96,8 @@ SweepCollectStats collectSweep(const std::string& dir) {
   Tables t;
   std::vector<std::string> h = header;
   h.insert(h.end(), {"condition", "status", "error", "coordinate", "work_J", "positive_work_J", "negative_work_J",
-                     "max_torque_Nm", "min_torque_Nm", "torque_range_Nm", "suit_work_J"});
+                     "max_torque_Nm", "min_torque_Nm", "torque_range_Nm", "suit_work_J",
+                     "initial_angle_deg", "final_angle_deg"});
   t.sweep = csvRow(h);
   h = header;
   h.insert(h.end(), {"figure", "value"});

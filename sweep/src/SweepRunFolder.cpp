@@ -5,6 +5,7 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/Units.h"
 #include "emusim/sweep/SweepParameter.h"
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/SensitivityStudy.h"
@@ -41,7 +42,8 @@ std::string conditionRows(const TaskResult& r) {
       hi = std::max(hi, frame[i]);
     }
     std::vector<std::string> row{r.condition, "ok", "", r.coordinates[i]};
-    for (double v : {w.work_J, w.positiveWork_J, w.negativeWork_J, hi, lo, hi - lo, suitWork_J(r, r.coordinates[i])}) {
+    for (double v : {w.work_J, w.positiveWork_J, w.negativeWork_J, hi, lo, hi - lo, suitWork_J(r, r.coordinates[i]),
+                     r.q_rad.front()[i] * kDegPerRad, r.q_rad.back()[i] * kDegPerRad}) {
       checkResultFinite(v, "sweep summary of " + r.condition + " " + r.coordinates[i]);
       row.push_back(formatFullPrecision(v));
     }
@@ -102,9 +104,9 @@ void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
 
 std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions) {
   std::string s = "condition,status,error,coordinate,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,"
-                  "torque_range_Nm,suit_work_J\n";
+                  "torque_range_Nm,suit_work_J,initial_angle_deg,final_angle_deg\n";
   for (const SweepConditionRun& c : conditions)
-    s += c.ok ? conditionRows(c.result) : csvRow({c.condition, "failed", oneLine(c.error), "", "", "", "", "", "", "", ""});
+    s += c.ok ? conditionRows(c.result) : csvRow({c.condition, "failed", oneLine(c.error), "", "", "", "", "", "", "", "", "", ""});
   return s;
 }
 

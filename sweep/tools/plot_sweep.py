@@ -5,8 +5,11 @@
     workspace_work.png     total work (J, summed over every coordinate) per grasp offset, one
                            heat map per condition
     workspace_premium.png  the suit's premium, suited - unsuited total work (J), rigid and compliant
-    Cells whose run failed its reach check are hatched and marked "unreachable"; cells that failed
-    otherwise (e.g. no equilibrium start) are marked "failed"; the thesis's grasp (0, 0) is a star.
+    A cell with no valid result is grey, hatched and labelled with why: "unreach." (beyond the
+    arms' reach), "no posture" (reachable, but no posture inside the joint ranges places the
+    hands), "out of range" (a joint leaves its range during the motion), "invalid" (another
+    validity check failed) or "failed" (anything else, e.g. no equilibrium start). The thesis's
+    grasp (0, 0) is a star.
   one-at-a-time sweeps (the sensitivity report):
     tornado_<figure>.png   one tornado per headline figure: the change of the figure (relative to
                            the baseline) when each parameter is set -X % and +X %
@@ -39,14 +42,31 @@ def read_csv(path):
     return [dict(zip(rows[0], r)) for r in rows[1:]], rows[0]
 
 
+LABELS = {"unreachable": "unreach.", "no_posture": "no posture", "out_of_range": "out of range",
+          "invalid": "invalid", "failed": "failed"}
+
+
+def failure_kind(error):
+    """Why a run has no result, from its one-line error (ResultValidity.h, SceneAssembly.cpp)."""
+    if "unreachable target" in error:
+        return "unreachable"
+    if "no posture inside the joint ranges" in error:
+        return "no_posture"
+    if "invalid result" in error and "max_range_excess_deg" in error or "is out of range" in error:
+        return "out_of_range"
+    if "invalid result" in error:
+        return "invalid"
+    return "failed"
+
+
 def cell_states(rows):
-    """(x, y) -> condition -> ("ok", total work J) or ("unreachable"/"failed", None)."""
+    """(x, y) -> condition -> ("ok", total work J) or (kind, None), kind a key of LABELS."""
     cells = defaultdict(dict)
     for r in rows:
         key = (float(r["grasp_offset_x"]), float(r["grasp_offset_y"]))
         c = r["condition"]
         if r["status"] != "ok":
-            kind = "unreachable" if "unreachable target" in r["error"] else "failed"
+            kind = failure_kind(r["error"])
             cells[key][c] = (kind, None)
             continue
         state, total = cells[key].get(c, ("ok", 0.0))
@@ -71,7 +91,7 @@ def draw_map(ax, xs, ys, value, marks, title, cmap, label):
         ax.add_patch(__import__("matplotlib.patches", fromlist=["Rectangle"]).Rectangle(
             (x - dx / 2, y - dy / 2), dx, dy, fill=False, hatch="xx" if kind == "unreachable" else "..",
             edgecolor="0.45", linewidth=0))
-        ax.text(x, y, "unreach." if kind == "unreachable" else "failed", ha="center", va="center", fontsize=6)
+        ax.text(x, y, LABELS[kind], ha="center", va="center", fontsize=6)
     ax.plot([0], [0], marker="*", color="white", markeredgecolor="black", markersize=14, linestyle="none",
             label="thesis grasp (0, 0)")
     ax.set_title(title, fontsize=9)
@@ -111,7 +131,7 @@ def workspace_figures(rows, out):
             kinds = [v.get(c, ("failed", None))[0] for c in (su, un)]
             bad = [kd for kd in kinds if kd != "ok"]
             if bad:
-                marks[k] = "unreachable" if "unreachable" in bad else "failed"
+                marks[k] = next(kd for kd in LABELS if kd in bad)  # the first reason in LABELS' order
         draw_map(ax, xs, ys, premium, marks, f"{lower}: suit premium (suited - unsuited)", "magma",
                  "work premium (J)")
     fig.tight_layout()

@@ -1,5 +1,9 @@
 #include "FrameStepper.h"
 
+#include "emusim/foundation/Error.h"
+
+#include <string>
+
 namespace emusim {
 namespace {
 
@@ -20,7 +24,7 @@ void handle(const SimTK::System& system, SimTK::Integrator& integrator, SimTK::E
 void integrateFrames(const SimTK::System& system, SimTK::Integrator& integrator, const SimTK::State& start,
                      const std::vector<double>& frameTimes_s, int chunks,
                      const std::function<void(std::size_t, const SimTK::State&)>& onFrame,
-                     const std::function<void(int)>& onChunk) {
+                     const std::function<void(int)>& onChunk, long maxSteps) {
   integrator.initialize(start);
   if (frameTimes_s.empty()) return;
   onFrame(0, integrator.getState());
@@ -29,6 +33,10 @@ void integrateFrames(const SimTK::System& system, SimTK::Integrator& integrator,
   int c = 1;
   const SimTK::Array_<SimTK::EventId> none;
   while (k < frameTimes_s.size() && !integrator.isSimulationOver()) {
+    if (maxSteps > 0 && integrator.getNumStepsTaken() > maxSteps)
+      throw Error("the integrator took more than its budget of " + std::to_string(maxSteps) + " steps and reached only t = " +
+                  std::to_string(integrator.getTime()) + " s of " + std::to_string(tEnd) +
+                  " s: the motion changes faster than it can follow (slow the drive: a longer duration)");
     const double stop = c < chunks ? t0 + (tEnd - t0) * c / chunks : tEnd;
     switch (integrator.stepTo(frameTimes_s[k], stop)) {
       case SimTK::Integrator::ReachedReportTime:

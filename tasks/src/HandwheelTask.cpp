@@ -2,11 +2,17 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/AxisMotion.h"
+#include "emusim/tasks/HandSpeed.h"
+#include "emusim/tasks/UnitDirection.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace emusim {
+
+namespace {
+constexpr double kMaxTurn_rad = 10 * 2 * M_PI;  // ten revolutions either way (the task file's bound)
+}  // namespace
 
 HandwheelTask::HandwheelTask(const HandwheelParameters& parameters, std::string name)
     : p_(parameters), name_(std::move(name)) {
@@ -20,9 +26,17 @@ HandwheelTask::HandwheelTask(const HandwheelParameters& parameters, std::string 
   if (!(std::abs(p_.angle_rad) > 0) || !std::isfinite(p_.angle_rad)) throw Error("task " + name_ + ": the turn angle must not be zero");
   if (!(p_.bearingDamping_NmsPerRad >= 0) || !std::isfinite(p_.bearingDamping_NmsPerRad))
     throw Error("task " + name_ + ": the bearing damping must be >= 0 N m s/rad");
-  if (!(p_.axis_G.norm() > 0)) throw Error("task " + name_ + ": the wheel axis must not be zero");
-  p_.axis_G = p_.axis_G.normalize();
-  const SimTK::Vec3 radial = p_.knobDirection_G - (~p_.knobDirection_G * p_.axis_G) * p_.axis_G;
+  if (!(std::abs(p_.angle_rad) <= kMaxTurn_rad))
+    throw Error("task " + name_ + ": the turn angle must be at most 10 turns (3600 deg) either way");
+  // The knob's peak speed (sinusoidal velocity: twice the mean) must be one a hand can follow.
+  const double peakKnobSpeed_mPerS = p_.radius_m * 2 * std::abs(p_.angle_rad) / p_.duration_s;
+  if (!(peakKnobSpeed_mPerS <= kMaxHandSpeed_mPerS))
+    throw Error("task " + name_ + ": the knob would move at up to " + std::to_string(peakKnobSpeed_mPerS) +
+                " m/s, faster than a hand can follow (at most " + std::to_string(kMaxHandSpeed_mPerS) +
+                " m/s): turn less or for longer");
+  p_.axis_G = unitDirection(p_.axis_G, "task " + name_ + ": the wheel axis");
+  const SimTK::Vec3 knob = unitDirection(p_.knobDirection_G, "task " + name_ + ": the knob direction");
+  const SimTK::Vec3 radial = knob - (~knob * p_.axis_G) * p_.axis_G;
   if (!(radial.norm() > 1e-6)) throw Error("task " + name_ + ": the knob direction must not be along the wheel axis");
   p_.knobDirection_G = radial.normalize();
 }

@@ -2,6 +2,7 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/AxisMotion.h"
+#include "emusim/tasks/UnitDirection.h"
 
 #include <cmath>
 
@@ -18,8 +19,7 @@ ModuleExtractionTask::ModuleExtractionTask(const ModuleParameters& parameters, s
   positive(p_.duration_s, "duration (s)");
   if (!(p_.railDamping_NsPerM >= 0) || !std::isfinite(p_.railDamping_NsPerM))
     throw Error("task " + name_ + ": the rail damping must be >= 0 N s/m");
-  if (!(p_.railDirection_G.norm() > 0)) throw Error("task " + name_ + ": the rail direction must not be zero");
-  p_.railDirection_G = p_.railDirection_G.normalize();
+  p_.railDirection_G = unitDirection(p_.railDirection_G, "task " + name_ + ": the rail direction");
 }
 
 void ModuleExtractionTask::addToScene(SceneBuilder& scene) const {

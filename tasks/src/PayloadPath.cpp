@@ -2,6 +2,8 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/CsvTable.h"
+#include "emusim/tasks/HandSpeed.h"
+#include "emusim/tasks/UnitDirection.h"
 
 #include <cmath>
 #include <sstream>
@@ -12,11 +14,14 @@ namespace emusim {
 PayloadPath PayloadPath::sinusoidalVelocity(const SimTK::Vec3& direction_G, double distance_m, double duration_s) {
   if (!(duration_s > 0) || !std::isfinite(duration_s)) throw Error("payload path: duration must be > 0 s");
   if (!std::isfinite(distance_m)) throw Error("payload path: distance must be finite");
-  const double norm = direction_G.norm();
-  if (!(norm > 0) || !std::isfinite(norm)) throw Error("payload path: direction must be a non-zero vector");
+  // The peak speed of a sinusoidal-velocity path is twice its mean.
+  if (!(2 * std::abs(distance_m) / duration_s <= kMaxHandSpeed_mPerS))
+    throw Error("payload path: " + std::to_string(distance_m) + " m in " + std::to_string(duration_s) +
+                " s would move the hands at up to " + std::to_string(2 * std::abs(distance_m) / duration_s) +
+                " m/s, faster than a hand can follow (at most " + std::to_string(kMaxHandSpeed_mPerS) + " m/s)");
   PayloadPath p;
   p.kind_ = Kind::Sinusoidal;
-  p.direction_G_ = direction_G / norm;
+  p.direction_G_ = unitDirection(direction_G, "payload path: direction");
   p.distance_m_ = distance_m;
   p.duration_s_ = duration_s;
   std::ostringstream d;

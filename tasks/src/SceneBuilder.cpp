@@ -1,6 +1,7 @@
 #include "emusim/tasks/SceneBuilder.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/tasks/UnitDirection.h"
 #include "emusim/humanmodel/Posture.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/tasks/TabulatedJointTorques.h"
@@ -116,12 +117,10 @@ void SceneBuilder::setDrive(const Drive& drive) {
     throw Error(what() + ": the drive names no body of the scene");
   if (!updMatter().getMobilizedBody(drive.body).hasMotion())
     throw Error(what() + ": the driven body has no prescribed motion");
-  const double norm = drive.direction_G.norm();
-  if (drive.kind == Drive::Kind::Translation && !(norm > 0 && std::isfinite(norm)))
-    throw Error(what() + ": the drive's direction must be a finite non-zero vector");
   if (!std::isfinite(drive.target)) throw Error(what() + ": the drive's target must be finite");
   scene_->drive_ = drive;
-  if (drive.kind == Drive::Kind::Translation) scene_->drive_.direction_G = drive.direction_G / norm;
+  if (drive.kind == Drive::Kind::Translation)
+    scene_->drive_.direction_G = unitDirection(drive.direction_G, what() + ": the drive's direction");
   scene_->hasDrive_ = true;
 }
 

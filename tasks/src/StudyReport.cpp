@@ -4,6 +4,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/Units.h"
+#include "emusim/tasks/ResultValidity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -215,9 +216,10 @@ std::vector<Finding> evaluateFindings(const std::vector<ConditionOutcome>& outco
 }
 
 std::string checksCsv(const std::vector<ConditionOutcome>& outcomes) {
-  std::string s = "lower_body,suit,payload_displacement_m,max_hand_position_error_mm,max_constraint_error,"
+  std::string s = std::string("lower_body,suit,payload_displacement_m,max_hand_position_error_mm,max_constraint_error,"
                   "max_payload_residual_N,replay_max_angle_error_deg,max_torque_first_0_5s_Nm,max_torque_after_0_5s_Nm,"
-                  "work_first_0_5s_J,work_total_J,max_abs_udot_t0_rad_per_s2,max_start_shift_deg\n";
+                  "work_first_0_5s_J,work_total_J,max_abs_udot_t0_rad_per_s2,max_start_shift_deg,") +
+                  validityCsvHeader() + "\n";
   for (const ConditionOutcome& c : outcomes) {
     const StartUpCheck su = checkStartUp(c);
     s += c.lowerBody + "," + c.suit + "," + formatFullPrecision(c.payloadDisplacement_m) + "," +
@@ -225,7 +227,8 @@ std::string checksCsv(const std::vector<ConditionOutcome>& outcomes) {
          formatFullPrecision(c.maxPayloadResidual_N) + "," + formatFullPrecision(c.replayMaxAngleError_deg) + "," +
          formatFullPrecision(su.maxTorqueEarly_Nm) + "," + formatFullPrecision(su.maxTorqueLate_Nm) + "," +
          formatFullPrecision(su.workEarly_J) + "," + formatFullPrecision(su.workTotal_J) + "," +
-         formatFullPrecision(su.maxAbsUDotAtStart) + "," + formatFullPrecision(su.maxStartShift_deg) + "\n";
+         formatFullPrecision(su.maxAbsUDotAtStart) + "," + formatFullPrecision(su.maxStartShift_deg) + "," +
+         validityCsvCells(*c.result) + "\n";
   }
   return s;
 }

@@ -13,14 +13,17 @@
 namespace emusim {
 namespace {
 
-// The file's locks and holds, applied after the task's own additions.
+// The file's locks and holds, applied after the task's own additions, and its settle phase: the
+// recording goes on for settle_duration after the drive has come to rest (every drive holds its
+// end position), so that the body's motion has died down before the work is counted.
 class TaskWithLocks : public Task {
 public:
   TaskWithLocks(std::shared_ptr<const Task> task, const TaskFile& f)
       : task_(std::move(task)), locks_(f.list("locks")), holds_(f.list("holds")),
-        locksWhere_(f.has("locks") ? f.where("locks") : ""), holdsWhere_(f.has("holds") ? f.where("holds") : "") {}
+        locksWhere_(f.has("locks") ? f.where("locks") : ""), holdsWhere_(f.has("holds") ? f.where("holds") : ""),
+        settle_s_(f.number("settle_duration", 0.0)) {}
   std::string name() const override { return task_->name(); }
-  double duration_s() const override { return task_->duration_s(); }
+  double duration_s() const override { return task_->duration_s() + settle_s_; }
   void addToScene(SceneBuilder& scene) const override {
     task_->addToScene(scene);
     for (const std::string& c : locks_) named(locksWhere_, [&] { scene.lockCoordinate(c); });
@@ -31,6 +34,7 @@ private:
   std::shared_ptr<const Task> task_;
   std::vector<std::string> locks_, holds_;
   std::string locksWhere_, holdsWhere_;
+  double settle_s_ = 0;
   // An unknown coordinate is found only when the model exists: the message names the file's row.
   static void named(const std::string& where, const std::function<void()>& f) {
     try {
@@ -41,11 +45,19 @@ private:
   }
 };
 
-constexpr ParameterSpec::Bound P = ParameterSpec::Bound::Positive, N = ParameterSpec::Bound::NonNegative,
+constexpr ParameterSpec::Bound A = ParameterSpec::Bound::Any, P = ParameterSpec::Bound::Positive, N = ParameterSpec::Bound::NonNegative,
                                 Z = ParameterSpec::Bound::NonZero;
 
+// Physical bounds of every number (ParameterSpec::min, max), in the row's unit: what the model
+// can stand for, not what is likely. Masses from 10 g to 10 t (the sweep's payload range; the
+// heaviest object moved by hand in EVA, Intelsat VI in 1992, was about 4 t); sizes and radii
+// from 1 cm to 5 m; a hand path of at most 1 m (the arms' reach from any start); durations from
+// 0.1 s to 1 h; a turn of at most 10 revolutions; direction components any finite number (they
+// are normalised robustly: scaled by the largest component first).
+constexpr double kDirection = 1e300;
 const std::vector<ParameterSpec> kCommon{{"task_type", "-", true}, {"driven_body", "-", true}, {"conditions", "-", false},
-                                         {"locks", "-", false},     {"holds", "-", false}};
+                                         {"locks", "-", false},     {"holds", "-", false},
+                                         {"settle_duration", "s", false, N, 0, 600}};
 
 std::vector<ParameterSpec> with(std::vector<ParameterSpec> own) {
   own.insert(own.end(), kCommon.begin(), kCommon.end());
@@ -57,11 +69,19 @@ SimTK::Vec3 vec(const TaskFile& f, const std::string& prefix) {
 }
 
 PayloadParameters payloadParameters(const TaskFile& f) {
-  f.validate(with({{"payload_mass", "kg", true, P},     {"payload_size_x", "m", true, P},   {"payload_size_y", "m", true, P},
-                   {"payload_size_z", "m", true, P},    {"path_waypoints", "-", false},  {"path_distance", "m", false},
-                   {"path_duration", "s", false, P},    {"path_direction_x", "1", false}, {"path_direction_y", "1", false},
-                   {"path_direction_z", "1", false}, {"payload_inertia_scale", "1", false, P},
-                   {"grasp_offset_x", "m", false},   {"grasp_offset_y", "m", false}}));
+  f.validate(with({{"payload_mass", "kg", true, P, 0.01, 1e4},
+                   {"payload_size_x", "m", true, P, 0.01, 5},
+                   {"payload_size_y", "m", true, P, 0.01, 5},
+                   {"payload_size_z", "m", true, P, 0.01, 5},
+                   {"path_waypoints", "-", false},
+                   {"path_distance", "m", false, A, -1, 1},
+                   {"path_duration", "s", false, P, 0.1, 3600},
+                   {"path_direction_x", "1", false, A, -kDirection, kDirection},
+                   {"path_direction_y", "1", false, A, -kDirection, kDirection},
+                   {"path_direction_z", "1", false, A, -kDirection, kDirection},
+                   {"payload_inertia_scale", "1", false, P, 0.01, 100},
+                   {"grasp_offset_x", "m", false, A, -1, 1},
+                   {"grasp_offset_y", "m", false, A, -1, 1}}));
   PayloadParameters p;
   p.mass_kg = f.number("payload_mass");
   p.size_m = vec(f, "payload_size");
@@ -86,10 +106,16 @@ std::shared_ptr<const Task> payloadTask(const TaskFile& f, const std::string& na
 }
 
 std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& name) {
-  f.validate(with({{"module_mass", "kg", true, P},      {"module_size_x", "m", true, P},     {"module_size_y", "m", true, P},
-                   {"module_size_z", "m", true, P},     {"rail_direction_x", "1", true},  {"rail_direction_y", "1", true},
-                   {"rail_direction_z", "1", true},  {"pull_distance", "m", true, P},     {"pull_duration", "s", true, P},
-                   {"rail_damping", "N s/m", true, N}}));
+  f.validate(with({{"module_mass", "kg", true, P, 0.01, 1e4},
+                   {"module_size_x", "m", true, P, 0.01, 5},
+                   {"module_size_y", "m", true, P, 0.01, 5},
+                   {"module_size_z", "m", true, P, 0.01, 5},
+                   {"rail_direction_x", "1", true, A, -kDirection, kDirection},
+                   {"rail_direction_y", "1", true, A, -kDirection, kDirection},
+                   {"rail_direction_z", "1", true, A, -kDirection, kDirection},
+                   {"pull_distance", "m", true, P, 0.001, 1},
+                   {"pull_duration", "s", true, P, 0.1, 3600},
+                   {"rail_damping", "N s/m", true, N, 0, 1e5}}));
   ModuleParameters p;
   p.mass_kg = f.number("module_mass");
   p.size_m = vec(f, "module_size");
@@ -101,10 +127,18 @@ std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& nam
 }
 
 std::shared_ptr<const Task> handwheelTask(const TaskFile& f, const std::string& name) {
-  f.validate(with({{"hand", "-", true},            {"wheel_radius", "m", true, P},     {"wheel_mass", "kg", true, P},
-                   {"wheel_axis_x", "1", true},    {"wheel_axis_y", "1", true},     {"wheel_axis_z", "1", true},
-                   {"knob_direction_x", "1", true}, {"knob_direction_y", "1", true}, {"knob_direction_z", "1", true},
-                   {"turn_angle", "deg", true, Z},    {"turn_duration", "s", true, P},    {"bearing_damping", "N m s/rad", true, N}}));
+  f.validate(with({{"hand", "-", true},
+                   {"wheel_radius", "m", true, P, 0.01, 5},
+                   {"wheel_mass", "kg", true, P, 0.01, 1e4},
+                   {"wheel_axis_x", "1", true, A, -kDirection, kDirection},
+                   {"wheel_axis_y", "1", true, A, -kDirection, kDirection},
+                   {"wheel_axis_z", "1", true, A, -kDirection, kDirection},
+                   {"knob_direction_x", "1", true, A, -kDirection, kDirection},
+                   {"knob_direction_y", "1", true, A, -kDirection, kDirection},
+                   {"knob_direction_z", "1", true, A, -kDirection, kDirection},
+                   {"turn_angle", "deg", true, Z, -3600, 3600},
+                   {"turn_duration", "s", true, P, 0.1, 3600},
+                   {"bearing_damping", "N m s/rad", true, N, 0, 1e4}}));
   HandwheelParameters p;
   p.hand = f.text("hand");
   if (p.hand != "r_hand" && p.hand != "l_hand") throw Error(f.where("hand") + ": unknown hand (known: r_hand, l_hand)");

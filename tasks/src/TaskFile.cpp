@@ -35,6 +35,14 @@ std::string TaskFile::where(const std::string& name) const {
   return path_ + ":" + std::to_string(r.line) + ": parameter '" + printable(r.name) + "' = '" + printable(r.value) + "'";
 }
 
+namespace {
+std::string shortNumber(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}  // namespace
+
 void TaskFile::validate(const std::vector<ParameterSpec>& specs) const {
   std::set<std::string> seen;
   for (const Row& r : rows_) {
@@ -59,6 +67,9 @@ void TaskFile::validate(const std::vector<ParameterSpec>& specs) const {
                        : spec->bound == B::NonZero && !(v != 0)     ? "non-zero"
                                                                     : nullptr;
     if (need) throw Error(at + " = '" + printable(r.value) + "' must be " + need + " (" + spec->unit + ")");
+    if (v < spec->min || v > spec->max)
+      throw Error(at + " = '" + printable(r.value) + "' is outside its physical bounds [" + shortNumber(spec->min) + ", " +
+                  shortNumber(spec->max) + "] " + spec->unit);
   }
   for (const ParameterSpec& s : specs)
     if (s.required && !seen.count(s.name))

@@ -75,6 +75,12 @@ TaskResult TaskRunner::run(const std::function<void(double)>& progress) const {
   return r;
 }
 
+// The kinematic phase's step budget: 20000 steps and 2000 per simulated second. The shipped
+// tasks take at most about 200 steps per second (the handwheel's suit reversals); a step costs
+// about 0.3 ms here, so a runaway motion stops within a few seconds of wall time per simulated
+// second instead of running for minutes.
+long TaskRunner::stepBudget(double duration_s) { return 20000 + static_cast<long>(2000 * duration_s); }
+
 // Frames at k * interval, as Simbody's periodic reporters time them; each is the integrator's
 // interpolated State at that time (FrameStepper.h).
 std::vector<TaskRunner::Snapshot> TaskRunner::kinematicPhase(TaskResult& r,
@@ -93,7 +99,7 @@ std::vector<TaskRunner::Snapshot> TaskRunner::kinematicPhase(TaskResult& r,
   try {
     integrateFrames(system, integrator, start, times, chunks,
                     [&](std::size_t, const SimTK::State& s) { recordFrame(s, r, snaps); },
-                    [&](int c) { if (progress) progress(0.8 * c / chunks); });
+                    [&](int c) { if (progress) progress(0.8 * c / chunks); }, stepBudget(duration_s_));
   } catch (const std::exception& e) {
     throw Error("task " + taskName_ + " " + r.condition + ": the kinematic phase failed near t = " +
                 std::to_string(integrator.getTime()) + " s (" + e.what() + ")");

@@ -10,6 +10,7 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
+#include "emusim/tasks/ResultValidity.h"
 #include "emusim/tasks/TaskWork.h"
 #include "emusim/tasks/StudyFiles.h"
 #include "emusim/tasks/TaskBatch.h"
@@ -168,9 +169,10 @@ double maxOf(const std::vector<double>& v) {
 }
 
 std::string checksCsv(const std::vector<emusim::TaskRun>& runs) {
-  std::string s = "condition,drive,drive_unit,drive_final,drive_target,max_grasp_error_m,max_constraint_error,"
+  std::string s = std::string("condition,drive,drive_unit,drive_final,drive_target,max_grasp_error_m,max_constraint_error,"
                   "max_unactuated_residual,joint_work_J,kinetic_energy_change_J,suit_work_J,environment_work_J,"
-                  "energy_residual_J,replay_max_angle_error_deg,replay_max_drive_error\n";
+                  "energy_residual_J,replay_max_angle_error_deg,replay_max_drive_error,") +
+                  emusim::validityCsvHeader() + "\n";
   for (const emusim::TaskRun& run : runs) {
     const emusim::TaskResult& r = run.result;
     const emusim::EnergyBalance e = emusim::calcEnergyBalance(r);
@@ -182,7 +184,7 @@ std::string checksCsv(const std::vector<emusim::TaskRun>& runs) {
       emusim::checkResultFinite(v, "checks of " + r.condition);
       s += "," + emusim::formatFullPrecision(v);
     }
-    s += "\n";
+    s += "," + emusim::validityCsvCells(r) + "\n";
   }
   return s;
 }

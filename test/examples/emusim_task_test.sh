@@ -31,8 +31,13 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
 # (Spartan, compliant suited) and 8.2e-6 m of drive (module, compliant suited); 1e-4 J, 1e-2 deg
 # and 5e-5 here. Before the rigid condition's free arm started in equilibrium, the handwheel's rigid run
 # gave 6.5e-3 J and 0.17 deg: a start-up transient, which this test would now catch.
+# The module task records 5 s of settling after its pull (issue 18): its rigid suited run then
+# takes another step sequence, and the suit's absorbed work (a state the integrator carries at
+# relative accuracy 1e-6) moves by up to 1.5e-4 J of 23.7 J with the settle's length (0, 1, 5,
+# 10 s: residuals 1.8e-5, 3.1e-5, 1.7e-4, 5.3e-5 J), integration noise of 7e-6 of the work, not a
+# discretization term: 3e-4 J there.
 check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
-check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
+check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 3e-4 1e-2
 check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
 
 # Bad task files: each one error line, exit 1, no output folder.

@@ -117,7 +117,7 @@ rm -rf "$dir/models" && cp -r "$(dirname "$0")/../../models" "$dir/models"
 sed -i 's/^payload_mass,1200,/payload_mass,1e308,/' "$dir/models/tasks/spartan_payload.csv"
 EMUSIM_MODELS_DIR="$dir/models" "$example" --output "$dir/bad" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" &&
   fail "infinite payload: exit 0"
-grep -q "^error: .*not finite" "$dir/stderr" || fail "infinite payload: $(cat "$dir/stderr")"
+grep -q "^error: .*payload_mass.*outside its physical bounds \[0.01, 10000\] kg" "$dir/stderr" || fail "infinite payload: $(cat "$dir/stderr")"
 [[ ! -e "$dir/bad" ]] || fail "infinite payload: output written"
 if [[ $failures -ne 0 ]]; then echo "$failures check(s) failed"; exit 1; fi
 echo "spartan_payload example passed"

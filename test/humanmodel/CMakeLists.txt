@@ -17,6 +17,7 @@ emusim_add_test(humanmodel_test
     LoopClosure_test.cpp
     EmuMassProperties_test.cpp
     Posture_test.cpp
+    JointRangeCheck_test.cpp
   DEPENDS emusim::humanmodel ${EMUSIM_TINYXML_LIBRARY})
 target_include_directories(humanmodel_test SYSTEM PRIVATE ${EMUSIM_TINYXML_INCLUDE_DIR})
 

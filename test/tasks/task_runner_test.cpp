@@ -106,6 +106,7 @@ TEST_CASE("The scene builder rejects a task that breaks its rules, naming the ta
   o.recordInterval_s = 0.01;
   HandwheelParameters p = wheel();
   p.duration_s = 0.004;  // shorter than one frame
+  p.angle_rad = 0.01;    // slow enough for a hand (HandSpeed.h): the interval is what is wrong
   CHECK_THROWS_WITH(TaskRunner(HandwheelTask(p, "wheel"), o), Contains("shorter than the recording interval"));
 }
 

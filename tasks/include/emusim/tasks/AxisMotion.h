@@ -3,6 +3,7 @@
 // component of a PayloadPath's displacement along an axis, so q(t) follows the same profiles
 // (sinusoidal velocity, waypoints) as a payload's translation.
 #include "emusim/tasks/PayloadPath.h"
+#include "emusim/tasks/UnitDirection.h"
 
 #include <Simbody.h>
 
@@ -10,7 +11,7 @@ namespace emusim {
 
 class AxisMotion : public SimTK::Motion::Custom::Implementation {
 public:
-  AxisMotion(PayloadPath path, const SimTK::Vec3& axis) : path_(std::move(path)), axis_(axis.normalize()) {}
+  AxisMotion(PayloadPath path, const SimTK::Vec3& axis) : path_(std::move(path)), axis_(unitDirection(axis, "motion axis")) {}
   Implementation* clone() const override { return new AxisMotion(*this); }
   SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
   void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override {

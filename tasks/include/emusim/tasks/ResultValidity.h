@@ -42,6 +42,12 @@ struct ValidityTolerances {
   static constexpr double energyResidualFloor_J = 1e-3;
 };
 
+// checks.csv's validity columns, appended after a tool's own columns: the worst range excess
+// (deg), the tolerance of every check, the kinetic energy left in the last frame (J) and the
+// verdict ("valid", or "invalid" for a run made with TaskOptions::refuseInvalid false).
+std::string validityCsvHeader();            // "max_range_excess_deg,tolerance_...,verdict"
+std::string validityCsvCells(const TaskResult& result);  // the same columns, full precision
+
 // The checks of `result` against `ranges` (the run's model). Never throws.
 ResultValidity assessValidity(const TaskResult& result, const JointRangeCheck& ranges);
 

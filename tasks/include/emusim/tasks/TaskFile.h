@@ -14,6 +14,9 @@ struct ParameterSpec {
   const char* unit;  // "-": text; otherwise the unit a number must be given in
   bool required;
   Bound bound = Bound::Any;  // numbers only
+  // Physical bounds, inclusive, in `unit` (numbers only): what the model can stand for. Every
+  // length, mass, angle and duration has both, so that no product of them can overflow.
+  double min = -1e300, max = 1e300;
 };
 
 class TaskFile {

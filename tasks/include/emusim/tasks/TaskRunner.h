@@ -60,6 +60,7 @@ private:
   void recordFrame(const SimTK::State& s, TaskResult& r, std::vector<Snapshot>& snaps) const;
   void inverseDynamics(const std::vector<Snapshot>& snaps, TaskResult& r, const std::function<void(double)>& progress) const;
   TaskResult emptyResult() const;
+  static long stepBudget(double duration_s);
 
   TaskOptions options_;
   double duration_s_ = 0;
