@@ -303,8 +303,10 @@ SuitJointIdentification SuitJointIdentification::fromRecording(const Dynamometer
                 num(o.saturationBand_deg) + " deg): the major decreasing branch, the reversal curve at the maximum "
                 "that every family needs, is missing");
   const std::vector<double> node_rad = detail::uniformGridNodes(m, M, h, rec.source + ": grid spacing");
-  if (node_rad.size() < 3)
-    throw Error(rec.source + ": the angle range " + deg(m) + " .. " + deg(M) + " deg is shorter than two grid spacings");
+  if (node_rad.size() < 3 || M - m < 2 * h)
+    throw Error(rec.source + ": the angle range " + deg(m) + " .. " + deg(M) + " deg is shorter than two grid spacings (" +
+                num(2 * o.gridSpacing_deg) + " deg)" +
+                (M - m < 2 * kPi * kRadPerDeg ? "; a loop recorded in radians in the angle_deg column would look like this" : ""));
   const Branches b = fitBranches(rec, inc, dec, node_rad, o);
   id.noise_Nm_ = b.noise_Nm;
   checkOrientation(rec, b, o, id.area_J_, id.areaSe_J_);

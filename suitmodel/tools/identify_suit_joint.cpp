@@ -1,23 +1,28 @@
 // identify_suit_joint: a suit joint's Preisach model identified from a dynamometer recording.
 // See --help and SuitJointIdentification.h for the method.
+#include "emusim/foundation/CsvTable.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
+#include "emusim/humanmodel/UrdfDescription.h"
 #include "emusim/suitmodel/IdentificationReport.h"
 #include "emusim/suitmodel/IdentifiedSuitFile.h"
 #include "emusim/suitmodel/MajorLoop.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/suitmodel/SuitJointIdentification.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <spawn.h>
 #include <string>
 #include <sys/wait.h>
@@ -212,6 +217,59 @@ std::string checkedJointName(const std::string& joint) {
   return joint;
 }
 
+// The shipped astronaut's range of motion of the suit joint `joint` (e.g. "elbow": r_elbow and
+// l_elbow of the suit file) as suit angles, deg: each coordinate's URDF limits mapped by the suit
+// file's sign and offset. Empty when `joint` is no joint of the suit file.
+std::vector<std::pair<std::string, std::array<double, 2>>> suitAngleRanges_deg(const std::string& suitFile,
+                                                                               const std::string& joint) {
+  const emusim::CsvTable suit = emusim::CsvTable::readFile(suitFile);
+  const emusim::UrdfDescription urdf = emusim::UrdfDescription::readFile(emusim::modelFile("astronaut/astronaut.urdf"));
+  std::vector<std::pair<std::string, std::array<double, 2>>> ranges;
+  const std::vector<std::string> names = suit.textColumn("suit_joint"), coords = suit.textColumn("coordinate");
+  for (std::size_t r = 0; r < suit.rowCount(); ++r) {
+    const std::string& n = names[r];
+    const std::string sideless = n.rfind("r_", 0) == 0 || n.rfind("l_", 0) == 0 ? n.substr(2) : n;
+    if (sideless != joint || !urdf.hasJoint(coords[r]) || !urdf.joint(coords[r]).hasLimits) continue;
+    const double sign = suit.value(r, suit.columnIndex("sign")), offset = suit.value(r, suit.columnIndex("offset_deg"));
+    const double a = sign * urdf.joint(coords[r]).lower * emusim::kDegPerRad + offset,
+                 b = sign * urdf.joint(coords[r]).upper * emusim::kDegPerRad + offset;
+    ranges.push_back({coords[r], {std::min(a, b), std::max(a, b)}});
+  }
+  return ranges;
+}
+
+// A recording of a named suit joint must lie inside that joint's range of motion, within the
+// passive stop's 5 deg allowance (as every simulated motion, JointRangeCheck.h), and sweep at
+// least a tenth of it (a plausibility bound: a loop over less covers little of what a task
+// moves through, and a loop in radians in the angle_deg column spans under 3 'deg'). A
+// recording in radians, or of another joint, is refused before anything is identified or written.
+void checkAnglesPlausible(const emusim::DynamometerRecording& rec, const std::string& joint, const std::string& suitFile) {
+  constexpr double kAllowance_deg = 5.0, kMinSpanFraction = 0.1;
+  double lo_deg = HUGE_VAL, hi_deg = -HUGE_VAL;
+  for (double v : rec.angle_rad) lo_deg = std::min(lo_deg, v * emusim::kDegPerRad), hi_deg = std::max(hi_deg, v * emusim::kDegPerRad);
+  for (const auto& [coordinate, range] : suitAngleRanges_deg(suitFile, joint)) {
+    if (hi_deg - lo_deg < kMinSpanFraction * (range[1] - range[0])) {
+      std::ostringstream m;
+      m.precision(4);
+      m << rec.source << ": the recording spans " << lo_deg << " .. " << hi_deg << " deg, less than a tenth of the "
+        << joint << "'s range of motion [" << range[0] << ", " << range[1] << "] deg (suit angle on " << coordinate
+        << "): implausible for a major loop of the " << joint
+        << (hi_deg - lo_deg < 2 * emusim::kPi ? " (radians in the angle_deg column?)" : "");
+      throw emusim::Error(m.str());
+    }
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      const double a = rec.angle_rad[i] * emusim::kDegPerRad;
+      if (a >= range[0] - kAllowance_deg && a <= range[1] + kAllowance_deg) continue;
+      std::ostringstream m;
+      m.precision(4);
+      m << rec.where(i) << ": angle " << a << " deg is implausible for the " << joint << ": its suit angle on "
+        << coordinate << " spans [" << range[0] << ", " << range[1] << "] deg (+ " << kAllowance_deg
+        << " deg allowance; the shipped astronaut's range of motion)";
+      throw emusim::Error(m.str());
+    }
+  }
+}
+
 int run(int argc, char** argv) {
   std::map<std::string, std::string> opt = parseOptions(argc, argv);
   if (opt.count("--help") || opt.count("-h")) {
@@ -223,6 +281,8 @@ int run(int argc, char** argv) {
   const std::string joint = checkedJointName(opt.count("--joint") ? opt["--joint"] : "joint");
   const emusim::IdentificationOptions options = identificationOptions(opt);
   const emusim::DynamometerRecording rec = emusim::DynamometerRecording::readFile(opt["--data"]);
+  const std::string suitFile = opt.count("--suit") ? opt["--suit"] : emusim::modelFile("emu/suit.csv");
+  checkAnglesPlausible(rec, joint, suitFile);
   const emusim::SuitJointIdentification id = emusim::SuitJointIdentification::fromRecording(rec, options);
 
   ScratchFolder out(opt["--output"]);
@@ -249,7 +309,6 @@ int run(int argc, char** argv) {
   emusim::writeFileAtomically(out.file(joint + "_replay.csv"), replayText(rec, report.replay));
   emusim::writeFileAtomically(out.file("report.md"), report.markdown());
   emusim::writeFileAtomically(out.file("report.csv"), report.csv());
-  const std::string suitFile = opt.count("--suit") ? opt["--suit"] : emusim::modelFile("emu/suit.csv");
   const bool suitWritten = emusim::writeSuitFileWithIdentifiedJoint(suitFile, joint, report.majorLoopFile,
                                                                     report.reversalCurveFile, out.path().string());
   if (!opt.count("--no-figure")) drawFigure(out.path().string(), joint);

@@ -41,6 +41,16 @@ std::vector<SuitJointSeries> MotionInverseDynamics::traceSuit(const CoordinateTr
   return series;
 }
 
+std::optional<RangeViolation> MotionInverseDynamics::rangeViolation(const CoordinateTrajectory& t,
+                                                                   double allowance_rad) const {
+  std::vector<std::string> names;
+  for (const HumanModel::Coordinate& c : model_.getCoordinates()) names.push_back(c.name);
+  std::vector<std::vector<double>> q(t.q.nrow(), std::vector<double>(t.q.ncol()));
+  for (int f = 0; f < t.q.nrow(); ++f)
+    for (int c = 0; c < t.q.ncol(); ++c) q[f][c] = t.q(f, c);
+  return JointRangeCheck(model_).check(names, t.time_s, q, allowance_rad);
+}
+
 MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTrajectory& t) const {
   const auto& coords = model_.getCoordinates();
   const int n = model_.getNumCoordinates();

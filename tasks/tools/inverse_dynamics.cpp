@@ -10,6 +10,7 @@
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/StorageTable.h"
 #include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/Units.h"
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/KinematicsTable.h"
 #include "emusim/suitmodel/SuitDefinition.h"
@@ -46,6 +47,8 @@ const char* kUsage =
     "  --passive             passive joint impedance (passive_joints.xml beside the URDF) as a load: the\n"
     "                        moments are then what is left for the muscles\n"
     "  --gravity GX,GY,GZ    uniform gravity in the foot-restraint frame, m/s^2 (default 0,0,0: orbit)\n"
+    "  --range-allowance DEG how far a coordinate may go past its URDF range before the motion is\n"
+    "                        refused, in [0, 90] deg (default 5: the passive stop's allowance)\n"
     "Kinematics: CSV (rad, m) or OpenSim .mot/.sto; missing speeds and accelerations from a quintic GCV\n"
     "smoothing spline. Every coordinate needs a column.\n";
 
@@ -55,6 +58,7 @@ struct Arguments {
   bool suit = false, passive = false;
   SimTK::Vec3 gravity{0, 0, 0};
   std::string gravityText = "0,0,0";
+  double rangeAllowance_deg = 5.0;
 };
 
 SimTK::Vec3 parseGravity(const std::string& text) {
@@ -91,6 +95,13 @@ Arguments parseArguments(int argc, char** argv) {
     else if (opt == "--suit-joints") { a.suitJoints = value(); a.suit = true; }
     else if (opt == "--summary") a.summary = value();
     else if (opt == "--passive") a.passive = true;
+    else if (opt == "--range-allowance") {
+      const std::string text = value();
+      char* end = nullptr;
+      a.rangeAllowance_deg = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(a.rangeAllowance_deg >= 0 && a.rangeAllowance_deg <= 90))
+        throw UsageError{"--range-allowance expects degrees in [0, 90], got '" + text + "'"};
+    }
     else if (opt == "--gravity") { a.gravityText = value(); a.gravity = parseGravity(a.gravityText); }
     else if (opt == "--help" || opt == "-h") { std::cout << kUsage; std::exit(0); }
     else throw UsageError{"unknown option '" + opt + "'"};
@@ -141,6 +152,9 @@ emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusi
                                                  std::vector<emusim::SuitJoint> suitJoints,
                                                  const emusim::CoordinateTrajectory& traj) {
   const emusim::MotionInverseDynamics id(model, std::move(suitJoints), a.passive);
+  if (const auto v = id.rangeViolation(traj, a.rangeAllowance_deg * emusim::kRadPerDeg))
+    throw emusim::Error(a.kinematics + ": the motion leaves a joint's range: " + v->message() +
+                        " (--range-allowance widens the allowance for a body known to move further)");
   emusim::MotionInverseDynamicsResult r = id.solve(traj);
   if (r.maxLoopClosureError > kLoopClosureTolerance)
     throw emusim::Error(a.kinematics + ": the motion does not keep both feet in the foot restraint: the loop closure is off by " +

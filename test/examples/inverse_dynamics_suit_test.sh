@@ -55,4 +55,19 @@ bad "l_ankle_flexion" --urdf "$urdf" --kinematics "$work/missing.mot"
 mkdir -p "$work/emu" && cp "$models"/emu/*.csv "$work/emu/"
 sed 's/^r_elbow,r_elbow_flexion,/r_elbow,r_elbow_flexon,/' "$models/emu/suit.csv" > "$work/emu/suit_bad.csv"
 bad "no coordinate 'r_elbow_flexon'" --urdf "$urdf" --kinematics "$mot" --suit-joints "$work/emu/suit_bad.csv"
+# Degrees read as radians (issue 18): the header says inDegrees=no over values in degrees. Landed
+# main costed it at 2.75e6 J of suit work; now the range check names the first joint, frame and
+# value, and the likely cause.
+sed 's/^inDegrees=yes/inDegrees=no/' "$mot" > "$work/deg_as_rad.mot"
+bad "likely cause: degrees read as radians" --urdf "$urdf" --kinematics "$work/deg_as_rad.mot" --suit
+grep -q "at frame 0 (t = 0 s) is [0-9]* deg, outside its range" "$work/bad.err" || { cat "$work/bad.err"; exit 1; }
+# A hyperextended elbow (-20 deg, 15 deg past the stop allowance) in the middle of the motion.
+awk -F'\t' -v OFS='\t' 'seen && !label { for (i = 1; i <= NF; ++i) if ($i == "r_elbow_flexion") k = i; label = 1; print; next }
+  /^endheader/ { seen = 1 } seen && label && ++n == 500 { $k = -20 } { print }' "$mot" > "$work/hyper.mot"
+bad "coordinate 'r_elbow_flexion' at frame 499" --urdf "$urdf" --kinematics "$work/hyper.mot"
+grep -q "is -20 deg, outside its range \[0, 150\] deg + 5 deg stop allowance" "$work/bad.err" || { cat "$work/bad.err"; exit 1; }
+# ... which a wider allowance, given explicitly, lets through (the spline's kink aside).
+"$id" --urdf "$urdf" --kinematics "$work/hyper.mot" --output "$work/hyper.sto" --feet right --range-allowance 25 > /dev/null
+test -s "$work/hyper.sto"
+bad "--range-allowance expects degrees in .0, 90." --urdf "$urdf" --kinematics "$mot" --range-allowance 100
 echo "inverse_dynamics --suit: suit moments agree with the task's, bad input rejected"

@@ -85,6 +85,17 @@ expect_error "non-finite" "nan.csv:500.*not finite" --data "$dir/nan.csv"
 expect_error "missing column" "nocolumn.csv.*missing column 'torque_Nm'" --data "$dir/nocolumn.csv"
 expect_error "time not increasing" "time.csv:698: time_s 0 does not follow" --data "$dir/time.csv"
 expect_error "unreadable" "cannot open" --data "$dir/absent.csv"
+# Implausible angles (issue 18). Radians in the angle_deg column: the elbow's loop spans 2 'deg'.
+data | awk -F, 'NR == 1 { print; next } { printf "%s,%.6f,%s\n", $1, $2 * 3.14159265358979 / 180, $3 }' > "$dir/radians.csv"
+expect_error "radians, named joint" "radians.csv: the recording spans -0.001857 .. 2.009 deg, less than a tenth of the elbow's range of motion \[0, 150\] deg.*radians in the angle_deg column" --data "$dir/radians.csv" --joint elbow
+expect_error "radians, any joint" "radians.csv: the angle range .* deg is shorter than two grid spacings (4 deg); a loop recorded in radians" --data "$dir/radians.csv"
+# An elbow recorded 200 deg off (another joint's angle, or a wrong zero): outside its range.
+data | awk -F, 'NR == 1 { print; next } { print $1 "," ($2 + 200) "," $3 }' > "$dir/shifted.csv"
+expect_error "outside the joint's range" "shifted.csv:2: angle 199.9 deg is implausible for the elbow: its suit angle on r_elbow_flexion spans \[0, 150\] deg" --data "$dir/shifted.csv" --joint elbow
+# Fewer than two grid spacings of range: a 3 deg loop with the 2 deg grid (landed main accepted
+# any range of three nodes, 2.01 deg among them).
+data | awk -F, 'NR == 1 { print; next } { print $1 "," ($2 * 3 / 115.2) "," $3 }' > "$dir/narrow.csv"
+expect_error "narrow range" "narrow.csv: the angle range .* deg is shorter than two grid spacings (4 deg)" --data "$dir/narrow.csv"
 expect_error "bad joint name" "--joint NAME may contain" --data "$sample" --joint "../x"
 expect_error "bad threshold" "--reversal-threshold expects a number > 0" --data "$sample" --reversal-threshold -1
 expect_error "unknown option" "unknown option '--speed'" --data "$sample" --speed 3

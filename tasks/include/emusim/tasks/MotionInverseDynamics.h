@@ -13,10 +13,12 @@
 // recorded speed), and optionally the passive joint impedance (then the moments are what is
 // left for the muscles).
 #include "emusim/humanmodel/HumanModel.h"
+#include "emusim/humanmodel/JointRangeCheck.h"
 #include "emusim/humanmodel/KinematicsTable.h"
 #include "emusim/suitmodel/SuitJoint.h"
 #include "emusim/tasks/SuitJointAlongMotion.h"
 
+#include <optional>
 #include <vector>
 
 namespace emusim {
@@ -39,6 +41,11 @@ public:
 
   // trajectory from KinematicsTable::toCoordinates on this model.
   MotionInverseDynamicsResult solve(const CoordinateTrajectory& trajectory) const;
+  // The first frame with a coordinate outside its URDF range by more than `allowance_rad`
+  // (JointRangeCheck::kStopAllowance_rad: a recorded body may press a little past a population
+  // range), described with its likely cause; nullopt when the motion is in range. A recording in
+  // degrees read as radians, or an angle wrapped by turns, is found here before any torque.
+  std::optional<RangeViolation> rangeViolation(const CoordinateTrajectory& trajectory, double allowance_rad) const;
 
   const std::vector<SuitJoint>& suitJoints() const { return suitJoints_; }
 
