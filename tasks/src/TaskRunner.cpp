@@ -99,7 +99,7 @@ std::vector<TaskRunner::Snapshot> TaskRunner::kinematicPhase(TaskResult& r,
   try {
     integrateFrames(system, integrator, start, times, chunks,
                     [&](std::size_t, const SimTK::State& s) { recordFrame(s, r, snaps); },
-                    [&](int c) { if (progress) progress(0.8 * c / chunks); }, stepBudget(duration_s_));
+                    [&](int c) { if (progress) progress(0.8 * c / chunks); }, options_.maxIntegratorSteps > 0 ? options_.maxIntegratorSteps : stepBudget(duration_s_));
   } catch (const std::exception& e) {
     throw Error("task " + taskName_ + " " + r.condition + ": the kinematic phase failed near t = " +
                 std::to_string(integrator.getTime()) + " s (" + e.what() + ")");

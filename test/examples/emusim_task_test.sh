@@ -8,8 +8,8 @@ set -euo pipefail
 tool=$1 models=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 
-check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
-  local task=$1 conditions=$2 energy=$3 replay=$4 out="$work/$(basename "$1" .csv)"
+check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg [replay_drive_tolerance]
+  local task=$1 conditions=$2 energy=$3 replay=$4 drive=${5:-5e-5} out="$work/$(basename "$1" .csv)"
   "$tool" --task "$task" --output "$out" --conditions "$conditions" --replay > "$out.log"
   test -f "$out/.emusim-task"
   for c in ${conditions//,/ }; do
@@ -18,9 +18,9 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
   # Columns: 6 grasp error (m), 7 constraint error, 8 unactuated residual, 13 energy residual
   # (J), 14 replay angle error (deg), 15 replay drive error (m or rad: the drive, no longer
   # prescribed in the replay, must follow from the joint torques alone).
-  awk -F, -v energy="$energy" -v replay="$replay" 'NR > 1 {
+  awk -F, -v energy="$energy" -v replay="$replay" -v drive="$drive" 'NR > 1 {
     e = $13; if (e < 0) e = -e
-    if ($6 > 1e-8 || $7 > 1e-8 || $8 > 1e-9 || e > energy || $14 > replay || $14 < 0 || $15 > 5e-5 || $15 < 0) {
+    if ($6 > 1e-8 || $7 > 1e-8 || $8 > 1e-9 || e > energy || $14 > replay || $14 < 0 || $15 > drive || $15 < 0) {
       print "check failed: " $0; bad = 1 }
     n++ } END { exit bad || n == 0 }' "$out/checks.csv"
 }
@@ -38,7 +38,11 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg
 # discretization term: 3e-4 J there.
 check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
 check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 3e-4 1e-2
-check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2
+# The handwheel records 40 s of settling after its 4 s turn: its replay, forward dynamics driven
+# by the joint torques alone with nothing holding the wheel, integrates open loop for 44 s, and
+# its drift grows with that time (measured 1.25e-4 rad of wheel angle, rigid suited, where the
+# 4 s run gave under 5e-5): 5e-4 rad there.
+check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2 5e-4
 
 # Bad task files: each one error line, exit 1, no output folder.
 bad() {  # expected-message-fragment, then the file's body
@@ -69,6 +73,31 @@ bad "unit must be 'deg'" "${head}$(echo "$body" | sed 's/^turn_angle,90,deg/turn
 "
 bad "parameter 'driven_body' = 'payload': a handwheel task drives the wheel" "${head}$(echo "$body" | sed 's/^driven_body,wheel/driven_body,payload/')
 "
+# Numbers that cannot overflow (issue 18): every length, mass, angle and duration has physical
+# bounds, named with their unit. Landed main ran a 1e-310 m wheel (a zero radius, 100 % energy
+# residual) and a 90 deg turn in 0.01 s (-243 J of energy residual) to exit 0.
+bad "bad.csv:6: parameter 'wheel_radius' = '1e-310' is outside its physical bounds [0.01, 5] m" "${head}$(echo "$body" | sed 's/^wheel_radius,0.12/wheel_radius,1e-310/')
+"
+bad "parameter 'turn_duration' = '0.01' is outside its physical bounds [0.1, 3600] s" "${head}$(echo "$body" | sed 's/^turn_duration,4,/turn_duration,0.01,/')
+"
+bad "parameter 'turn_angle' = '36000' is outside its physical bounds [-3600, 3600] deg" "${head}$(echo "$body" | sed 's/^turn_angle,90,/turn_angle,36000,/')
+"
+bad "parameter 'wheel_mass' = '1e308' is outside its physical bounds [0.01, 10000] kg" "${head}$(echo "$body" | sed 's/^wheel_mass,2.0/wheel_mass,1e308/')
+"
+bad "parameter 'settle_duration' = '1e6' is outside its physical bounds [0, 600] s" "${head}$(echo "$body" | sed 's/^settle_duration,40,/settle_duration,1e6,/')
+"
+# Ten turns in 0.5 s: inside every bound, but the knob would move at 30 m/s: refused up front.
+bad "the knob would move at up to 30.159289 m/s, faster than a hand can follow (at most 5.000000 m/s)" "${head}$(echo "$body" | sed 's/^turn_angle,90,/turn_angle,3600,/; s/^turn_duration,4,/turn_duration,0.5,/')
+"
+# A knob direction scaled by 1e155 (its squared norm overflows) is the same direction: the same
+# numbers as (1, 0, 0), to the last digit (no settle, one condition: quick).
+for scale in 1 1e155 1e-170; do
+  printf '%s' "${head}$(echo "$body" | sed "s/^knob_direction_x,1,1/knob_direction_x,$scale,1/; s/^settle_duration,40,/settle_duration,0,/")
+" > "$work/knob_$scale.csv"
+  "$tool" --task "$work/knob_$scale.csv" --output "$work/knob_out_$scale" --conditions rigid_unsuited --no-figures > /dev/null
+done
+cmp "$work/knob_out_1/summary.csv" "$work/knob_out_1e155/summary.csv"
+cmp "$work/knob_out_1/summary.csv" "$work/knob_out_1e-170/summary.csv"
 # Bad command lines: exit 2 (usage) or 1 (a bad value), one error line, nothing written.
 usage() {  # expected-exit expected-fragment args...
   local code=$1 expect=$2; shift 2

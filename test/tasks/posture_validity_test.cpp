@@ -4,6 +4,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/humanmodel/JointRangeCheck.h"
+#include "emusim/tasks/HandwheelTask.h"
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/tasks/ResultValidity.h"
 #include "emusim/tasks/TaskRunner.h"
@@ -152,4 +153,23 @@ TEST_CASE("assessValidity: each check against its tolerance, NaN and a large ene
     CHECK_THAT(v.failure("t", "c"), Contains("max_range_excess_deg = 10 exceeds its tolerance 5") &&
                                         Contains("coordinate 'r_elbow_flexion' at frame 1"));
   }
+}
+
+TEST_CASE("A step budget stops a motion the integrator cannot follow, naming how far it got") {
+  HandwheelParameters p;  // models/tasks/handwheel.csv, 1 s: about 400 steps rigid
+  p.radius_m = 0.12;
+  p.mass_kg = 2.0;
+  p.axis_G = SimTK::Vec3(0, 0, 1);
+  p.knobDirection_G = SimTK::Vec3(1, 0, 0);
+  p.angle_rad = M_PI / 8;
+  p.duration_s = 1.0;
+  const HandwheelTask task(p, "wheel");
+  TaskOptions o;
+  o.maxIntegratorSteps = 30;
+  const TaskRunner runner(task, o);
+  CHECK_THROWS_WITH(runner.run(), Contains("task wheel rigid_unsuited: the kinematic phase failed near t = ") &&
+                                      Contains("the integrator took more than its budget of 30 steps and reached only t = ") &&
+                                      Contains("s of 1.000000 s"));
+  o.maxIntegratorSteps = 0;  // the default budget: 20000 + 2000 per second
+  CHECK_NOTHROW(TaskRunner(task, o).run());
 }
