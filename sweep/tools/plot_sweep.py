@@ -5,11 +5,10 @@
     workspace_work.png     total work (J, summed over every coordinate) per grasp offset, one
                            heat map per condition
     workspace_premium.png  the suit's premium, suited - unsuited total work (J), rigid and compliant
-    A cell with no valid result is grey, hatched and labelled with why: "unreach." (beyond the
-    arms' reach), "no posture" (reachable, but no posture inside the joint ranges places the
-    hands), "out of range" (a joint leaves its range during the motion), "invalid" (another
-    validity check failed) or "failed" (anything else, e.g. no equilibrium start). The thesis's
-    grasp (0, 0) is a star.
+    A cell with no valid result is grey, hatched by why (the legend under the maps): beyond the
+    arms' reach; reachable, but no posture inside the joint ranges places the hands; a joint
+    leaves its range during the motion; another validity check failed; or anything else (e.g. no
+    equilibrium start). The thesis's grasp (0, 0) is a star.
   one-at-a-time sweeps (the sensitivity report):
     tornado_<figure>.png   one tornado per headline figure: the change of the figure (relative to
                            the baseline) when each parameter is set -X % and +X %
@@ -42,8 +41,12 @@ def read_csv(path):
     return [dict(zip(rows[0], r)) for r in rows[1:]], rows[0]
 
 
-LABELS = {"unreachable": "unreach.", "no_posture": "no posture", "out_of_range": "out of range",
-          "invalid": "invalid", "failed": "failed"}
+# Why a cell has no result: legend text and hatch, in the order a premium cell takes its reason.
+LABELS = {"unreachable": ("beyond the arms' reach", "xxx"),
+          "no_posture": ("reachable, no posture inside the joint ranges", "///"),
+          "out_of_range": ("a joint leaves its range during the pull", "..."),
+          "invalid": ("another validity check failed", "\\\\\\"),
+          "failed": ("failed otherwise", "ooo")}
 
 
 def failure_kind(error):
@@ -87,17 +90,27 @@ def draw_map(ax, xs, ys, value, marks, title, cmap, label):
     extent = (xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2)
     ax.set_facecolor("0.85")
     im = ax.imshow(grid, origin="lower", extent=extent, cmap=cmap, aspect="equal")
+    from matplotlib.patches import Rectangle
     for (x, y), kind in marks.items():
-        ax.add_patch(__import__("matplotlib.patches", fromlist=["Rectangle"]).Rectangle(
-            (x - dx / 2, y - dy / 2), dx, dy, fill=False, hatch="xx" if kind == "unreachable" else "..",
-            edgecolor="0.45", linewidth=0))
-        ax.text(x, y, LABELS[kind], ha="center", va="center", fontsize=6)
+        ax.add_patch(Rectangle((x - dx / 2, y - dy / 2), dx, dy, fill=False, hatch=LABELS[kind][1],
+                               edgecolor="0.45", linewidth=0))
     ax.plot([0], [0], marker="*", color="white", markeredgecolor="black", markersize=14, linestyle="none",
             label="thesis grasp (0, 0)")
     ax.set_title(title, fontsize=9)
     ax.set_xlabel("grasp offset x, anterior (m)")
     ax.set_ylabel("grasp offset y, superior (m)")
     ax.figure.colorbar(im, ax=ax, label=label, shrink=0.8)
+
+
+def add_reason_legend(fig, kinds):
+    """One legend for the figure: the thesis's grasp and the reasons present among `kinds`."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    handles = [Line2D([], [], marker="*", color="white", markeredgecolor="black", markersize=12, linestyle="none",
+                      label="thesis grasp (0, 0)")]
+    handles += [Patch(facecolor="0.85", edgecolor="0.45", hatch=hatch, label=text)
+                for kind, (text, hatch) in LABELS.items() if kind in kinds]
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8, frameon=False)
 
 
 def workspace_figures(rows, out):
@@ -114,9 +127,9 @@ def workspace_figures(rows, out):
         marks = {k: v[c][0] for k, v in cells.items() if c in v and v[c][0] != "ok"}
         draw_map(ax, xs, ys, lambda x, y, c=c: cells[(x, y)].get(c, (None, None))[1], marks,
                  f"{c}: total work", "viridis", "total work (J)")
-    axes.flat[0].legend(loc="upper left", fontsize=7)
     fig.suptitle("Spartan payload: total joint work over the grasp point (sagittal plane)")
-    fig.tight_layout()
+    add_reason_legend(fig, [v for cell in cells.values() for v, _ in cell.values()])
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(os.path.join(out, "workspace_work.png"), dpi=80)
     plt.close(fig)
     fig, axes = plt.subplots(1, 2, figsize=(11, 5))
@@ -134,7 +147,8 @@ def workspace_figures(rows, out):
                 marks[k] = next(kd for kd in LABELS if kd in bad)  # the first reason in LABELS' order
         draw_map(ax, xs, ys, premium, marks, f"{lower}: suit premium (suited - unsuited)", "magma",
                  "work premium (J)")
-    fig.tight_layout()
+    add_reason_legend(fig, [v for cell in cells.values() for v, _ in cell.values()])
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(os.path.join(out, "workspace_premium.png"), dpi=80)
     plt.close(fig)
     return ["workspace_work.png", "workspace_premium.png"]
