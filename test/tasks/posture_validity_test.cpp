@@ -9,6 +9,8 @@
 #include "emusim/tasks/ResultValidity.h"
 #include "emusim/tasks/TaskRunner.h"
 
+#include "OneSecondWheel.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -156,13 +158,7 @@ TEST_CASE("assessValidity: each check against its tolerance, NaN and a large ene
 }
 
 TEST_CASE("A step budget stops a motion the integrator cannot follow, naming how far it got") {
-  HandwheelParameters p;  // models/tasks/handwheel.csv, 1 s: about 400 steps rigid
-  p.radius_m = 0.12;
-  p.mass_kg = 2.0;
-  p.axis_G = SimTK::Vec3(0, 0, 1);
-  p.knobDirection_G = SimTK::Vec3(1, 0, 0);
-  p.angle_rad = M_PI / 8;
-  p.duration_s = 1.0;
+  const HandwheelParameters p = emusim_test::oneSecondWheel();  // about 400 steps, rigid
   const HandwheelTask task(p, "wheel");
   TaskOptions o;
   o.maxIntegratorSteps = 30;

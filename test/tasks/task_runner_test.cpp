@@ -10,6 +10,8 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "OneSecondWheel.h"
+
 #include <catch2/catch.hpp>
 
 #include <thread>
@@ -19,17 +21,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-HandwheelParameters wheel() {
-  HandwheelParameters p;  // models/tasks/handwheel.csv, shortened to 1 s
-  p.radius_m = 0.12;
-  p.mass_kg = 2.0;
-  p.axis_G = SimTK::Vec3(0, 0, 1);
-  p.knobDirection_G = SimTK::Vec3(1, 0, 0);
-  p.angle_rad = M_PI / 8;
-  p.duration_s = 1.0;
-  p.bearingDamping_NmsPerRad = 0.5;
-  return p;
-}
+HandwheelParameters wheel() { return emusim_test::oneSecondWheel(); }
 
 // A task that breaks one rule of the builder.
 class Misuse : public Task {
