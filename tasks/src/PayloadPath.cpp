@@ -52,6 +52,20 @@ PayloadPath PayloadPath::fromWaypointFile(const std::string& path) {
   const int degree = time.size() >= 6 ? 5 : (time.size() >= 4 ? 3 : 1);
   p.spline_ = SimTK::SplineFitter<SimTK::Vec3>::fitForSmoothingParameter(degree, times, points, 0.0).getSpline();
   p.description_ = "waypoints from " + path + " (degree-" + std::to_string(degree) + " interpolating spline)";
+  // The spline's speed, sampled 16 times per interval: a jump between waypoints a hand cannot
+  // follow is refused here, not found by the integrator at that time.
+  for (std::size_t k = 1; k < time.size(); ++k)
+    for (int j = 0; j <= 16; ++j) {
+      const double t_s = time[k - 1] + (time[k] - time[k - 1]) * j / 16;
+      const double speed = p.velocity_G(t_s).norm();
+      if (!(speed <= kMaxHandSpeed_mPerS)) {
+        std::ostringstream m;
+        m << path << ":" << t.lineOfRow(k) << ": the path through the waypoints moves the hands at " << speed
+          << " m/s near t = " << t_s << " s, faster than a hand can follow (at most " << kMaxHandSpeed_mPerS
+          << " m/s): space the waypoints further apart in time";
+        throw Error(m.str());
+      }
+    }
   return p;
 }
 

@@ -83,10 +83,20 @@ TEST_CASE("Payload path: thesis eq. 3.16 and waypoints") {
   CHECK(w.duration_s() == 5.0);
   CHECK(w.displacement_G(2.0)[0] == Approx(-0.2).margin(1e-12));  // interpolating spline through the points
   CHECK(w.displacement_G(2.0)[1] == Approx(0.1).margin(1e-12));
+  // A jump of 1 m in 0.1 s between waypoints: faster than a hand (HandSpeed.h, 5 m/s), refused
+  // at the file's line instead of failing in the integrator at that time (issue 18).
+  std::ofstream(file) << "time_s,x_m,y_m,z_m\n0,0,0,0\n1,0,0,0\n1.1,1,0,0\n2.1,1,0,0\n";
+  CHECK_THROWS_WITH(PayloadPath::fromWaypointFile(file), Contains(file + ":") && Contains("faster than a hand can follow"));
   std::ofstream(file) << "time_s,x_m,y_m,z_m\n0,0,0,0\n1,0,0,0\n1,0,0,0\n";
   CHECK_THROWS_WITH(PayloadPath::fromWaypointFile(file), Contains(file + ":4") && Contains("increase strictly"));
   std::remove(file.c_str());
   CHECK_THROWS_WITH(PayloadPath::sinusoidalVelocity(SimTK::Vec3(0), 0.25, 10), Contains("non-zero"));
+  // Directions of any finite scale, normalised without overflow (issue 18).
+  CHECK(PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1e155, 0, 0), 0.25, 10.0).velocity_G(5.0)[0] ==
+        p.velocity_G(5.0)[0]);
+  CHECK(PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1e-170, 0, 0), 0.25, 10.0).velocity_G(5.0)[0] ==
+        p.velocity_G(5.0)[0]);
+  CHECK_THROWS_WITH(PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 1.0, 0.2), Contains("faster than a hand"));
 }
 
 TEST_CASE("Hands and payload follow the path with bounded constraint errors") {
