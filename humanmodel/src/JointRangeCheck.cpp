@@ -18,15 +18,19 @@ std::string RangeViolation::message() const {
   m.precision(4);
   m << "coordinate '" << coordinate << "' at frame " << frame << " (t = " << time_s << " s) is " << value_rad * kDegPerRad
     << " deg, outside its range [" << lower_rad * kDegPerRad << ", " << upper_rad * kDegPerRad << "] deg";
-  if (allowance_rad > 0) m << " + " << allowance_rad * kDegPerRad << " deg stop allowance";
-  // The likely causes, in the order they were met (issue 18).
+  if (allowance_rad >= JointRangeCheck::kStopAllowance_rad)
+    m << " + " << allowance_rad * kDegPerRad << " deg stop allowance";
+  // The likely causes (issue 18). One angle alone cannot tell them apart when both fit (a
+  // shoulder at 779.9 deg is two turns off, and 13.6 deg as degrees): then both are named.
+  if (!std::isfinite(value_rad)) return m.str() + " (not a number)";
   const double turns = std::round((0.5 * (lower_rad + upper_rad) - value_rad) / (2 * kPi));
-  if (!std::isfinite(value_rad))
-    m << " (not a number)";
-  else if (inside(value_rad * kRadPerDeg, lower_rad, upper_rad) && std::abs(value_rad) > 2 * kPi)
-    m << " (likely cause: degrees read as radians; check the file's inDegrees header)";
-  else if (turns != 0 && inside(value_rad + turns * 2 * kPi, lower_rad - allowance_rad, upper_rad + allowance_rad))
-    m << " (likely cause: the angle is wrapped by " << -turns << " whole turn(s))";
+  const bool degrees = std::abs(value_rad) > 2 * kPi && inside(value_rad * kRadPerDeg, lower_rad, upper_rad);
+  const bool wrapped = turns != 0 && inside(value_rad + turns * 2 * kPi, lower_rad - allowance_rad, upper_rad + allowance_rad);
+  if (degrees || wrapped) m << " (likely cause: ";
+  if (degrees) m << "degrees read as radians; check the file's inDegrees header";
+  if (degrees && wrapped) m << "; or ";
+  if (wrapped) m << "the angle is wrapped by " << -turns << " whole turn(s)";
+  if (degrees || wrapped) m << ")";
   return m.str();
 }
 

@@ -5,6 +5,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/sweep/SweepManifest.h"
+#include "emusim/sweep/SweepRunFolder.h"
 #include "emusim/tasks/SensitivityStudy.h"
 
 #include <filesystem>
@@ -32,7 +33,11 @@ std::string addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const
     marker = readWholeFile((folder / "DONE").string());
   } catch (const Error&) {
   }
-  const std::string status = marker.rfind("ok\n", 0) == 0 ? "ok" : marker.rfind("failed", 0) == 0 ? "failed" : "missing";
+  // A run of another emusim version (another summary header) counts as missing: resume redoes it.
+  const std::string status = !runSummaryCurrent(folder.string())    ? "missing"
+                             : marker.rfind("ok\n", 0) == 0       ? "ok"
+                             : marker.rfind("failed", 0) == 0      ? "failed"
+                                                                   : "missing";
   if (status == "missing") {
     for (const std::string& c : m.conditions) {
       std::vector<std::string> row = prefix;

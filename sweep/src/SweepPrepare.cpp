@@ -4,6 +4,7 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepParameter.h"
+#include "emusim/sweep/SweepRunFolder.h"
 #include "emusim/tasks/TaskDefinition.h"
 
 #include <unistd.h>
@@ -128,7 +129,7 @@ bool runComplete(const std::string& dir, const std::string& id) {
   } catch (const Error&) {
     return false;
   }
-  return marker.rfind("ok\n", 0) == 0;
+  return marker.rfind("ok\n", 0) == 0 && runSummaryCurrent(dir + "/runs/" + id);
 }
 
 }  // namespace emusim

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 #include <sstream>
 
@@ -102,9 +103,20 @@ void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
 
 }  // namespace
 
+const std::string& runSummaryHeader() {
+  static const std::string h = "condition,status,error,coordinate,work_J,positive_work_J,negative_work_J,max_torque_Nm,"
+                               "min_torque_Nm,torque_range_Nm,suit_work_J,initial_angle_deg,final_angle_deg";
+  return h;
+}
+
+bool runSummaryCurrent(const std::string& runFolder) {
+  std::ifstream in(runFolder + "/summary.csv");
+  std::string first;
+  return std::getline(in, first) && first == runSummaryHeader();
+}
+
 std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions) {
-  std::string s = "condition,status,error,coordinate,work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,"
-                  "torque_range_Nm,suit_work_J,initial_angle_deg,final_angle_deg\n";
+  std::string s = runSummaryHeader() + "\n";
   for (const SweepConditionRun& c : conditions)
     s += c.ok ? conditionRows(c.result) : csvRow({c.condition, "failed", oneLine(c.error), "", "", "", "", "", "", "", "", "", ""});
   return s;

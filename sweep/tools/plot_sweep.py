@@ -43,7 +43,7 @@ def read_csv(path):
 
 # Why a cell has no result: legend text and hatch, in the order a premium cell takes its reason.
 LABELS = {"unreachable": ("beyond the arms' reach", "xxx"),
-          "no_posture": ("reachable, no posture inside the joint ranges", "///"),
+          "no_posture": ("reachable, no start posture inside the joint ranges", "///"),
           "out_of_range": ("a joint leaves its range during the pull", "..."),
           "invalid": ("another validity check failed", "\\\\\\"),
           "failed": ("failed otherwise", "ooo")}
@@ -53,9 +53,10 @@ def failure_kind(error):
     """Why a run has no result, from its one-line error (ResultValidity.h, SceneAssembly.cpp)."""
     if "unreachable target" in error:
         return "unreachable"
-    if "no posture inside the joint ranges" in error:
-        return "no_posture"
-    if "invalid result" in error and "max_range_excess_deg" in error or "is out of range" in error:
+    if ("no posture inside the joint ranges" in error or "initial posture is out of range" in error
+            or "equilibrium start is out of range" in error):
+        return "no_posture"  # no valid start: assembly, or the static equilibrium from it
+    if "invalid result" in error and "max_range_excess_deg" in error:
         return "out_of_range"
     if "invalid result" in error:
         return "invalid"

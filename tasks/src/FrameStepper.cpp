@@ -25,6 +25,10 @@ void integrateFrames(const SimTK::System& system, SimTK::Integrator& integrator,
                      const std::vector<double>& frameTimes_s, int chunks,
                      const std::function<void(std::size_t, const SimTK::State&)>& onFrame,
                      const std::function<void(int)>& onChunk, long maxSteps) {
+  // stepTo returns after at most this many internal steps, so the budget is checked within a
+  // frame too, not only between frames.
+  constexpr int kStepsPerCheck = 500;
+  if (maxSteps > 0) integrator.setInternalStepLimit(kStepsPerCheck);
   integrator.initialize(start);
   if (frameTimes_s.empty()) return;
   onFrame(0, integrator.getState());

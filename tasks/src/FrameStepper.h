@@ -15,8 +15,9 @@ namespace emusim {
 
 // onFrame(k, state) for every frame time k (frame 0 is the start, after the integrator's
 // initialization); onChunk(c) after each chunk. Exceptions from the integrator propagate.
-// maxSteps > 0: a step budget; once the integrator has taken more steps, throws emusim::Error
-// naming the time reached (a motion faster than the integrator can follow stops in seconds).
+// maxSteps > 0: a step budget, checked every 500 internal steps at the latest; once the
+// integrator has taken more steps, throws emusim::Error naming the time reached (a motion faster
+// than the integrator can follow stops in seconds).
 void integrateFrames(const SimTK::System& system, SimTK::Integrator& integrator, const SimTK::State& start,
                      const std::vector<double>& frameTimes_s, int chunks,
                      const std::function<void(std::size_t, const SimTK::State&)>& onFrame,

@@ -20,6 +20,7 @@ ModuleExtractionTask::ModuleExtractionTask(const ModuleParameters& parameters, s
   if (!(p_.railDamping_NsPerM >= 0) || !std::isfinite(p_.railDamping_NsPerM))
     throw Error("task " + name_ + ": the rail damping must be >= 0 N s/m");
   p_.railDirection_G = unitDirection(p_.railDirection_G, "task " + name_ + ": the rail direction");
+  PayloadPath::sinusoidalVelocity(p_.railDirection_G, p_.distance_m, p_.duration_s).requireHandSpeed("task " + name_);
 }
 
 void ModuleExtractionTask::addToScene(SceneBuilder& scene) const {

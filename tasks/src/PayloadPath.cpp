@@ -5,6 +5,7 @@
 #include "emusim/tasks/HandSpeed.h"
 #include "emusim/tasks/UnitDirection.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -14,11 +15,6 @@ namespace emusim {
 PayloadPath PayloadPath::sinusoidalVelocity(const SimTK::Vec3& direction_G, double distance_m, double duration_s) {
   if (!(duration_s > 0) || !std::isfinite(duration_s)) throw Error("payload path: duration must be > 0 s");
   if (!std::isfinite(distance_m)) throw Error("payload path: distance must be finite");
-  // The peak speed of a sinusoidal-velocity path is twice its mean.
-  if (!(2 * std::abs(distance_m) / duration_s <= kMaxHandSpeed_mPerS))
-    throw Error("payload path: " + std::to_string(distance_m) + " m in " + std::to_string(duration_s) +
-                " s would move the hands at up to " + std::to_string(2 * std::abs(distance_m) / duration_s) +
-                " m/s, faster than a hand can follow (at most " + std::to_string(kMaxHandSpeed_mPerS) + " m/s)");
   PayloadPath p;
   p.kind_ = Kind::Sinusoidal;
   p.direction_G_ = unitDirection(direction_G, "payload path: direction");
@@ -72,6 +68,22 @@ PayloadPath PayloadPath::fromWaypointFile(const std::string& path) {
 namespace {
 SimTK::Vector timeVector(double t) { return SimTK::Vector(1, t); }
 }  // namespace
+
+double PayloadPath::peakSpeed() const {
+  if (kind_ == Kind::Sinusoidal) return 2 * std::abs(distance_m_) / duration_s_;  // twice the mean
+  double peak = 0;
+  const int samples = 64;
+  for (int j = 0; j <= samples; ++j) peak = std::max(peak, velocity_G(duration_s_ * j / samples).norm());
+  return peak;
+}
+
+void PayloadPath::requireHandSpeed(const std::string& what) const {
+  const double v = peakSpeed();
+  if (!(v <= kMaxHandSpeed_mPerS))
+    throw Error(what + ": " + description_ + " would move the hands at up to " + std::to_string(v) +
+                " m/s, faster than a hand can follow (at most " + std::to_string(kMaxHandSpeed_mPerS) +
+                " m/s): a shorter path or a longer duration");
+}
 
 SimTK::Vec3 PayloadPath::displacement_G(double t) const {
   const double c = std::clamp(t, 0.0, duration_s_);

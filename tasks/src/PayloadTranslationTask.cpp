@@ -16,6 +16,7 @@ PayloadTranslationTask::PayloadTranslationTask(const PayloadParameters& paramete
     throw Error("payload task: the payload inertia scale must be > 0");
   if (!std::isfinite(p_.graspOffsetX_m) || !std::isfinite(p_.graspOffsetY_m))
     throw Error("payload task: the grasp offset must be finite");
+  p_.path.requireHandSpeed("payload task");  // the hands move with the payload
 }
 
 void PayloadTranslationTask::addToScene(SceneBuilder& scene) const {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace emusim {
@@ -76,10 +77,16 @@ ResultValidity assessValidity(const TaskResult& r, const JointRangeCheck& ranges
   v.checks.push_back({kCheckNames[1], worst(r.graspError_m), T::graspError_m});
   v.checks.push_back({kCheckNames[2], worst(r.constraintError), T::constraintError});
   v.checks.push_back({kCheckNames[3], worst(r.unactuatedResidual), T::unactuatedResidual});
-  double work_J = 0;
-  for (std::size_t i = 0; i < r.coordinates.size(); ++i) work_J += coordinateWork(r, i).work_J;
-  const EnergyBalance e = calcEnergyBalance(r);
-  v.checks.push_back({kCheckNames[4], std::abs(e.residual_J),
+  // A non-finite torque or speed makes the work integrals throw: the balance is then NaN, a
+  // failed check, not an exception (a run kept for diagnosis must still come back).
+  double work_J = 0, residual_J = std::numeric_limits<double>::quiet_NaN();
+  try {
+    for (std::size_t i = 0; i < r.coordinates.size(); ++i) work_J += coordinateWork(r, i).work_J;
+    residual_J = calcEnergyBalance(r).residual_J;
+  } catch (const std::exception&) {
+    work_J = 0;
+  }
+  v.checks.push_back({kCheckNames[4], std::abs(residual_J),
                       std::max(T::energyResidualFloor_J, T::energyResidualFraction * work_J)});
   return v;
 }

@@ -71,6 +71,7 @@ void assembleInRange(const HumanModel& m, const SimTK::Vector& postureQ,
     bestAttempt = assembler.getInternalState();
     throw;
   }
+  bestAttempt = s;  // in range, within 1e-8: what a failed polish leaves
   SimTK::Assembler polish(m.getSystem());
   for (SimTK::MobilizedBodyIndex b : locked) polish.lockMobilizer(b);
   polish.setErrorTolerance(1e-10);

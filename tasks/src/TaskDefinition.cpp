@@ -52,8 +52,8 @@ constexpr ParameterSpec::Bound A = ParameterSpec::Bound::Any, P = ParameterSpec:
 // can stand for, not what is likely. Masses from 10 g to 10 t (the sweep's payload range; the
 // heaviest object moved by hand in EVA, Intelsat VI in 1992, was about 4 t); sizes and radii
 // from 1 cm to 5 m; a hand path of at most 1 m (the arms' reach from any start); durations from
-// 0.1 s to 1 h; a turn of at most 10 revolutions; direction components any finite number (they
-// are normalised robustly: scaled by the largest component first).
+// 0.1 s to 1 h; a turn of at most 10 revolutions; direction components up to 1e300 either way
+// (they are normalised robustly: scaled by the largest component first).
 constexpr double kDirection = 1e300;
 const std::vector<ParameterSpec> kCommon{{"task_type", "-", true}, {"driven_body", "-", true}, {"conditions", "-", false},
                                          {"locks", "-", false},     {"holds", "-", false},
@@ -93,6 +93,12 @@ PayloadParameters payloadParameters(const TaskFile& f) {
     for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
       if (f.has(n)) throw Error(f.path() + ": '" + n + "' has no effect beside path_waypoints (the waypoint file is the whole path)");
     p.path = PayloadPath::fromWaypointFile(f.filePath("path_waypoints"));
+    // The settle phase holds the payload where the path ends: the path must end at rest there,
+    // or its speed would drop to zero in one instant (1 mm/s: slower than any hand motion).
+    const double endSpeed = p.path.velocity_G(p.path.duration_s()).norm();
+    if (f.number("settle_duration", 0.0) > 0 && !(endSpeed <= 1e-3))
+      throw Error(f.where("settle_duration") + ": a settle phase needs the waypoint path to end at rest, and it ends at " +
+                  std::to_string(endSpeed) + " m/s (end it with waypoints that stay put, or set no settle)");
   } else {
     for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
       if (!f.has(n)) throw Error(f.path() + ": missing parameter '" + n + "' (or name a path_waypoints file)");

@@ -93,7 +93,8 @@ std::vector<std::vector<double>> TaskRunner::replay(const TaskResult& result, st
   };
   if (driveProgress) driveProgress->clear();
   try {
-    integrateFrames(system, integrator, s, result.time_s, 1, record);
+    integrateFrames(system, integrator, s, result.time_s, 1, record, {},
+                    options_.maxIntegratorSteps > 0 ? options_.maxIntegratorSteps : stepBudget(duration_s_));
   } catch (const std::exception& e) {
     throw Error("task " + taskName_ + " " + result.condition + ": the replay failed near t = " +
                 std::to_string(integrator.getTime()) + " s (" + e.what() + ")");

@@ -60,7 +60,7 @@ bad "no coordinate 'r_elbow_flexon'" --urdf "$urdf" --kinematics "$mot" --suit-j
 # value, and the likely cause.
 sed 's/^inDegrees=yes/inDegrees=no/' "$mot" > "$work/deg_as_rad.mot"
 bad "likely cause: degrees read as radians" --urdf "$urdf" --kinematics "$work/deg_as_rad.mot" --suit
-grep -q "at frame 0 (t = 0 s) is [0-9]* deg, outside its range" "$work/bad.err" || { cat "$work/bad.err"; exit 1; }
+grep -q "at frame 0 (t = 0 s) is [0-9][0-9]* deg, outside its range" "$work/bad.err" || { cat "$work/bad.err"; exit 1; }
 # A hyperextended elbow (-20 deg, 15 deg past the stop allowance) in the middle of the motion.
 awk -F'\t' -v OFS='\t' 'seen && !label { for (i = 1; i <= NF; ++i) if ($i == "r_elbow_flexion") k = i; label = 1; print; next }
   /^endheader/ { seen = 1 } seen && label && ++n == 500 { $k = -20 } { print }' "$mot" > "$work/hyper.mot"

@@ -87,4 +87,13 @@ TEST_CASE("JointRangeCheck: the worst coordinate of a State, the astronaut's def
   REQUIRE(v);
   CHECK(v->coordinate == "l_elbow_flexion");
   CHECK(v->upper_rad == Approx(150 * kRadPerDeg).epsilon(1e-12));
+  // The shipped map's shoulder at 779.9 deg: two turns off, and 13.6 deg if its 13.6 "rad" were
+  // degrees. One angle cannot tell the two apart: both causes are named.
+  s.updQ()[elbow->q] = 1.0;
+  for (const auto& c : m->getCoordinates())
+    if (c.name == "r_shoulder_flexion") s.updQ()[c.q] = 779.9 * kRadPerDeg;
+  const auto w = check.check(s, JointRangeCheck::kStopAllowance_rad);
+  REQUIRE(w);
+  CHECK_THAT(w->message(), Contains("is 779.9 deg") && Contains("degrees read as radians") &&
+                               Contains("; or the angle is wrapped by 2 whole turn(s)"));
 }

@@ -33,8 +33,11 @@ for r in csv.DictReader(open(sys.argv[1])):
     key = (round(float(r["grasp_offset_x"]), 3), round(float(r["grasp_offset_y"]), 3), r["condition"])
     if r["status"] != "ok":
         e = r["error"]
-        kind = ("unreachable" if "unreachable target" in e else "no_posture" if "no posture inside the joint ranges" in e
-                else "out_of_range" if "max_range_excess_deg" in e and "outside its range" in e else None)
+        # As plot_sweep.py's failure_kind: the start (assembly or equilibrium) or the motion.
+        kind = ("unreachable" if "unreachable target" in e
+                else "no_posture" if ("no posture inside the joint ranges" in e or "initial posture is out of range" in e
+                                      or "equilibrium start is out of range" in e)
+                else "out_of_range" if "invalid result" in e and "max_range_excess_deg" in e else None)
         if kind is None:
             bad.append(f"{key}: failed for another reason: {e[:200]}")
         status[key] = kind

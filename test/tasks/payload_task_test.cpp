@@ -96,7 +96,10 @@ TEST_CASE("Payload path: thesis eq. 3.16 and waypoints") {
         p.velocity_G(5.0)[0]);
   CHECK(PayloadPath::sinusoidalVelocity(SimTK::Vec3(-1e-170, 0, 0), 0.25, 10.0).velocity_G(5.0)[0] ==
         p.velocity_G(5.0)[0]);
-  CHECK_THROWS_WITH(PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 1.0, 0.2), Contains("faster than a hand"));
+  // 1 m in 0.2 s peaks at 10 m/s: refused by the tasks that move hands along it (HandSpeed.h).
+  CHECK(PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 1.0, 0.2).peakSpeed() == Approx(10.0));
+  CHECK_THROWS_WITH(PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), 1.0, 0.2).requireHandSpeed("payload task"),
+                    Contains("payload task: 1 m in 0.2 s") && Contains("up to 10.000000 m/s, faster than a hand"));
 }
 
 TEST_CASE("Hands and payload follow the path with bounded constraint errors") {

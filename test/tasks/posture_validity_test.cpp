@@ -148,6 +148,12 @@ TEST_CASE("assessValidity: each check against its tolerance, NaN and a large ene
     CHECK_THAT(v.failure("t", "c"), Contains("max_grasp_error_m = 2e-06 exceeds its tolerance 1e-06") &&
                                         Contains("max_unactuated_residual = nan"));
   }
+  SECTION("a NaN torque: the energy balance cannot be formed, the check fails and nothing throws") {
+    r.jointTorque_Nm[1][0] = std::nan("");
+    REQUIRE_NOTHROW(v = assessValidity(r, ranges));
+    CHECK_FALSE(v.checks[4].pass());
+    CHECK_THAT(v.failure("t", "c"), Contains("abs_energy_residual_J = nan"));
+  }
   SECTION("an elbow at -10 deg: 10 deg beyond the range, 5 deg beyond the allowance") {
     r.q_rad[1][0] = -10 * kRadPerDeg;
     v = assessValidity(r, ranges);

@@ -19,7 +19,8 @@ struct RangeViolation {
   double time_s = 0;
   double value_rad = 0, lower_rad = 0, upper_rad = 0, allowance_rad = 0;
   // "coordinate 'r_elbow_flexion' at frame 12 (t = 0.12 s) is -57.3 deg, outside its range
-  // [0, 150] deg + 5 deg stop allowance (likely cause: ...)"
+  // [0, 150] deg + 5 deg stop allowance (likely cause: ...)"; the allowance is named when it is
+  // the stop allowance or more, the cause when degrees read as radians or a whole-turn wrap fits.
   std::string message() const;
 };
 

@@ -35,5 +35,11 @@ void writeRunFolder(const std::string& dir, const SweepManifest& manifest, const
 
 // summary.csv's text for the conditions (the rows the collected sweep.csv is made of).
 std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions);
+// Its header line (without the newline). A run folder whose summary.csv has another header was
+// written by another version of emusim: it is not complete (resume redoes it, collect counts it
+// missing), so no two formats are ever collected into one table.
+const std::string& runSummaryHeader();
+// True when `dir/runs/<id>/summary.csv` starts with runSummaryHeader().
+bool runSummaryCurrent(const std::string& runFolder);
 
 }  // namespace emusim

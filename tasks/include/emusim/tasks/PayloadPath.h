@@ -25,6 +25,12 @@ public:
   double duration_s() const { return duration_s_; }
   SimTK::Vec3 displacement_G(double t) const;     // m
   SimTK::Vec3 velocity_G(double t) const;         // m/s
+  // The largest speed along the path (m/s): twice the mean for the sinusoidal profile; the
+  // spline's, sampled, for waypoints.
+  double peakSpeed() const;
+  // Throws emusim::Error "<what>: ... faster than a hand can follow" when the path, taken as the
+  // hands' (m), is faster than kMaxHandSpeed_mPerS (HandSpeed.h).
+  void requireHandSpeed(const std::string& what) const;
   SimTK::Vec3 acceleration_G(double t) const;     // m/s^2
   std::string description() const { return description_; }
 

@@ -60,6 +60,7 @@ private:
   void recordFrame(const SimTK::State& s, TaskResult& r, std::vector<Snapshot>& snaps) const;
   void inverseDynamics(const std::vector<Snapshot>& snaps, TaskResult& r, const std::function<void(double)>& progress) const;
   TaskResult emptyResult() const;
+  // The integrator's step budget of the kinematic phase and of the replay (TaskOptions).
   static long stepBudget(double duration_s);
 
   TaskOptions options_;
