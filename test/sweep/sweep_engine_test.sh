@@ -79,6 +79,14 @@ test "$(ls "$work/hooks/runs" | wc -l)" = 2
 "$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "2 skipped (complete), 4 ran, 2 of them failed"
 "$sweep" --collect "$work/hooks" > /dev/null
 cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
+# A run written by another emusim version (its summary.csv in landed main's 11-column format,
+# before the angle columns) is not complete: collect counts it missing, the next run redoes it,
+# and the table is whole again (no two formats in one table).
+old=$(grep -l '^ok' "$work"/hooks/runs/*/DONE | head -1)
+sed -i '1s/,initial_angle_deg,final_angle_deg$//' "$(dirname "$old")/summary.csv"
+"$sweep" --collect "$work/hooks" | grep -q "(3 ok, 2 failed, 1 missing)"
+"$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "3 skipped (complete), 3 ran, 2 of them failed"
+cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
 if "$sweep" --output "$work/hooks" --runs 4-9 2> "$work/range.err"; then exit 1; fi
 grep -q "outside its runs 0-5" "$work/range.err"
 if "$sweep" --output "$work/nothing" --runs 0-1 2> "$work/nothing.err"; then exit 1; fi
