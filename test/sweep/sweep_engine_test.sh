@@ -86,6 +86,7 @@ old=$(grep -l '^ok' "$work"/hooks/runs/*/DONE | head -1)
 sed -i '1s/,initial_angle_deg,final_angle_deg$//' "$(dirname "$old")/summary.csv"
 "$sweep" --collect "$work/hooks" | grep -q "(3 ok, 2 failed, 1 missing)"
 "$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "3 skipped (complete), 3 ran, 2 of them failed"
+"$sweep" --collect "$work/hooks" > /dev/null
 cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
 if "$sweep" --output "$work/hooks" --runs 4-9 2> "$work/range.err"; then exit 1; fi
 grep -q "outside its runs 0-5" "$work/range.err"
