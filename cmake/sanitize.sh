@@ -33,9 +33,9 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers"
   cmake --build "$build" -j"$jobs"
-  # The long label (the sensitivity run and the shipped sweeps, minutes normally) is left out
-  # here: their code paths are those of the study example and the sweep engine test, which this
-  # lane runs. So is the slurm label: it tests Slurm's scheduling of the same runs, and the
+  # The long label (the sensitivity run, the shipped sweeps, the settle rule and the shipped
+  # handwheel, minutes normally) is left out here: their code paths are those of the study
+  # example, the sweep engine test, emusim_task_files and tasks_tests, which this lane runs. So is the slurm label: it tests Slurm's scheduling of the same runs, and the
   # sweep engine test covers their code.
   ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -LE "long|slurm"
   echo "sanitize: asan lane passed in $((SECONDS - start)) s"

@@ -28,6 +28,13 @@ if(TARGET emusim_task)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emusim_task_test.sh $<TARGET_FILE:emusim_task>
             ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task)
   set_tests_properties(examples.emusim_task_files PROPERTIES TIMEOUT 600)
+  # The shipped handwheel with its 40 s settle and replay: about 80 s, labelled long (the
+  # sanitizer lane leaves it out; its code paths run there in tasks_tests' 1 s handwheel and in
+  # the knob-direction runs of the test above).
+  add_test(NAME examples.emusim_task_handwheel
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emusim_task_test.sh $<TARGET_FILE:emusim_task>
+            ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task_handwheel handwheel)
+  set_tests_properties(examples.emusim_task_handwheel PROPERTIES LABELS long TIMEOUT 600)
 endif()
 
 # The Spartan study on the task framework gives the numbers it gave before the framework

@@ -3,9 +3,11 @@
 # its target, the grasps and constraints hold, nothing is left on the environment, and the energy
 # balance and the ID -> FD round trip close. Then bad task files: one clear error naming the
 # file, row and value, exit 1, nothing written.
-# Usage: emusim_task_test.sh EMUSIM_TASK MODELS_DIR WORK_DIR
+# Usage: emusim_task_test.sh EMUSIM_TASK MODELS_DIR WORK_DIR [handwheel]
+#   handwheel: only the shipped handwheel, checked (its 40 s settle makes it a long test: about
+#   80 s here, over 10 minutes under the sanitizers); without it, everything else.
 set -euo pipefail
-tool=$1 models=$2 work=$3
+tool=$1 models=$2 work=$3 only=${4:-}
 rm -rf "$work" && mkdir -p "$work"
 
 check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg [replay_drive_tolerance]
@@ -36,13 +38,18 @@ check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg [repla
 # relative accuracy 1e-6) moves by up to 1.5e-4 J of 23.7 J with the settle's length (0, 1, 5,
 # 10 s: residuals 1.8e-5, 3.1e-5, 1.7e-4, 5.3e-5 J), integration noise of 7e-6 of the work, not a
 # discretization term: 3e-4 J there.
+if [[ "$only" == handwheel ]]; then
+  # The handwheel records 40 s of settling after its 4 s turn: its replay, forward dynamics driven
+  # by the joint torques alone with nothing holding the wheel, integrates open loop for 44 s, and
+  # its drift grows with that time (measured 1.25e-4 rad of wheel angle, rigid suited, where the
+  # 4 s run gave under 5e-5): 5e-4 rad there.
+  check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2 5e-4
+  echo "emusim_task: the shipped handwheel passed"
+  exit 0
+fi
 check "$models/tasks/spartan_payload.csv" rigid_suited,compliant_suited 1e-4 1e-2
 check "$models/tasks/hubble_module_extraction.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 3e-4 1e-2
-# The handwheel records 40 s of settling after its 4 s turn: its replay, forward dynamics driven
-# by the joint torques alone with nothing holding the wheel, integrates open loop for 44 s, and
-# its drift grows with that time (measured 1.25e-4 rad of wheel angle, rigid suited, where the
-# 4 s run gave under 5e-5): 5e-4 rad there.
-check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2 5e-4
+# The shipped handwheel: the same checks, as its own test (examples.emusim_task_handwheel, long).
 
 # Bad task files: each one error line, exit 1, no output folder.
 bad() {  # expected-message-fragment, then the file's body
