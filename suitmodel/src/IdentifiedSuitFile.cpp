@@ -15,10 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string sideless(const std::string& suitJoint) {
-  return suitJoint.rfind("r_", 0) == 0 || suitJoint.rfind("l_", 0) == 0 ? suitJoint.substr(2) : suitJoint;
-}
-
 // The name a loop file the suit names gets in `folder`; one name, one source file.
 std::string copyName(const fs::path& suitFolder, const std::string& file, const std::vector<std::string>& reserved,
                      std::map<std::string, fs::path>& copies) {
@@ -36,13 +32,17 @@ std::string copyName(const fs::path& suitFolder, const std::string& file, const 
 
 }  // namespace
 
+std::string suitJointWithoutSide(const std::string& suitJoint) {
+  return suitJoint.rfind("r_", 0) == 0 || suitJoint.rfind("l_", 0) == 0 ? suitJoint.substr(2) : suitJoint;
+}
+
 bool writeSuitFileWithIdentifiedJoint(const std::string& suitFile, const std::string& joint,
                                       const std::string& majorLoopFile, const std::string& reversalCurveFile,
                                       const std::string& folder) {
   const CsvTable table = CsvTable::readFile(suitFile);
   const std::vector<std::string> names = table.textColumn("suit_joint");
   bool found = false;
-  for (const std::string& n : names) found = found || sideless(n) == joint;
+  for (const std::string& n : names) found = found || suitJointWithoutSide(n) == joint;
   if (!found) return false;
   const std::size_t loopCol = table.columnIndex("major_loop_file");
   const bool hasCurves = table.hasColumn("reversal_curve_file");
@@ -62,7 +62,7 @@ bool writeSuitFileWithIdentifiedJoint(const std::string& suitFile, const std::st
     std::vector<std::string> row;
     for (std::size_t c = 0; c < table.header().size(); ++c) row.push_back(table.text(r, c));
     if (!hasCurves) row.push_back("");
-    if (sideless(names[r]) == joint) {
+    if (suitJointWithoutSide(names[r]) == joint) {
       row[loopCol] = majorLoopFile;
       row[curvesCol] = reversalCurveFile;
     } else {

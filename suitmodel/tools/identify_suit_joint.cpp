@@ -227,9 +227,7 @@ std::vector<std::pair<std::string, std::array<double, 2>>> suitAngleRanges_deg(c
   std::vector<std::pair<std::string, std::array<double, 2>>> ranges;
   const std::vector<std::string> names = suit.textColumn("suit_joint"), coords = suit.textColumn("coordinate");
   for (std::size_t r = 0; r < suit.rowCount(); ++r) {
-    const std::string& n = names[r];
-    const std::string sideless = n.rfind("r_", 0) == 0 || n.rfind("l_", 0) == 0 ? n.substr(2) : n;
-    if (sideless != joint || !urdf.hasJoint(coords[r]) || !urdf.joint(coords[r]).hasLimits) continue;
+    if (emusim::suitJointWithoutSide(names[r]) != joint || !urdf.hasJoint(coords[r]) || !urdf.joint(coords[r]).hasLimits) continue;
     const double sign = suit.value(r, suit.columnIndex("sign")), offset = suit.value(r, suit.columnIndex("offset_deg"));
     const double a = sign * urdf.joint(coords[r]).lower * emusim::kDegPerRad + offset,
                  b = sign * urdf.joint(coords[r]).upper * emusim::kDegPerRad + offset;

@@ -28,8 +28,9 @@ HandwheelTask::HandwheelTask(const HandwheelParameters& parameters, std::string 
     throw Error("task " + name_ + ": the bearing damping must be >= 0 N m s/rad");
   if (!(std::abs(p_.angle_rad) <= kMaxTurn_rad))
     throw Error("task " + name_ + ": the turn angle must be at most 10 turns (3600 deg) either way");
-  // The knob's peak speed (sinusoidal velocity: twice the mean) must be one a hand can follow.
-  const double peakKnobSpeed_mPerS = p_.radius_m * 2 * std::abs(p_.angle_rad) / p_.duration_s;
+  // The knob's peak speed, the radius times the turn's peak rate, must be one a hand can follow.
+  const double peakKnobSpeed_mPerS =
+      p_.radius_m * PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), p_.angle_rad, p_.duration_s).peakSpeed();
   if (!(peakKnobSpeed_mPerS <= kMaxHandSpeed_mPerS))
     throw Error("task " + name_ + ": the knob would move at up to " + std::to_string(peakKnobSpeed_mPerS) +
                 " m/s, faster than a hand can follow (at most " + std::to_string(kMaxHandSpeed_mPerS) +

@@ -48,12 +48,13 @@ PayloadPath PayloadPath::fromWaypointFile(const std::string& path) {
   const int degree = time.size() >= 6 ? 5 : (time.size() >= 4 ? 3 : 1);
   p.spline_ = SimTK::SplineFitter<SimTK::Vec3>::fitForSmoothingParameter(degree, times, points, 0.0).getSpline();
   p.description_ = "waypoints from " + path + " (degree-" + std::to_string(degree) + " interpolating spline)";
-  // The spline's speed, sampled 16 times per interval: a jump between waypoints a hand cannot
-  // follow is refused here, not found by the integrator at that time.
+  // The spline's peak speed, sampled 16 times per interval (peakSpeed()); a jump between
+  // waypoints a hand cannot follow is refused here, at its line, not found by the integrator.
   for (std::size_t k = 1; k < time.size(); ++k)
     for (int j = 0; j <= 16; ++j) {
       const double t_s = time[k - 1] + (time[k] - time[k - 1]) * j / 16;
       const double speed = p.velocity_G(t_s).norm();
+      p.peakSpeed_mPerS_ = std::max(p.peakSpeed_mPerS_, std::isnan(speed) ? HUGE_VAL : speed);
       if (!(speed <= kMaxHandSpeed_mPerS)) {
         std::ostringstream m;
         m << path << ":" << t.lineOfRow(k) << ": the path through the waypoints moves the hands at " << speed
@@ -71,10 +72,7 @@ SimTK::Vector timeVector(double t) { return SimTK::Vector(1, t); }
 
 double PayloadPath::peakSpeed() const {
   if (kind_ == Kind::Sinusoidal) return 2 * std::abs(distance_m_) / duration_s_;  // twice the mean
-  double peak = 0;
-  const int samples = 64;
-  for (int j = 0; j <= samples; ++j) peak = std::max(peak, velocity_G(duration_s_ * j / samples).norm());
-  return peak;
+  return peakSpeed_mPerS_;  // sampled when the waypoints were read
 }
 
 void PayloadPath::requireHandSpeed(const std::string& what) const {

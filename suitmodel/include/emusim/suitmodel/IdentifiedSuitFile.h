@@ -10,6 +10,10 @@
 
 namespace emusim {
 
+// A suit joint's name without its side: "r_elbow" and "l_elbow" -> "elbow" (the name a joint is
+// identified under).
+std::string suitJointWithoutSide(const std::string& suitJoint);
+
 // Reads `suitFile` (SuitDefinition format) and writes `folder`/suit.csv; `majorLoopFile` and
 // `reversalCurveFile` are file names in `folder`. Returns false and writes nothing if no row of
 // the suit file is the joint `joint` (its suit_joint without the r_/l_ side). Throws

@@ -25,13 +25,13 @@ public:
   double duration_s() const { return duration_s_; }
   SimTK::Vec3 displacement_G(double t) const;     // m
   SimTK::Vec3 velocity_G(double t) const;         // m/s
-  // The largest speed along the path (m/s): twice the mean for the sinusoidal profile; the
-  // spline's, sampled, for waypoints.
+  SimTK::Vec3 acceleration_G(double t) const;     // m/s^2
+  // The largest speed along the path (m/s): twice the mean for the sinusoidal profile; for
+  // waypoints the spline's, sampled 16 times per interval when the file is read.
   double peakSpeed() const;
   // Throws emusim::Error "<what>: ... faster than a hand can follow" when the path, taken as the
   // hands' (m), is faster than kMaxHandSpeed_mPerS (HandSpeed.h).
   void requireHandSpeed(const std::string& what) const;
-  SimTK::Vec3 acceleration_G(double t) const;     // m/s^2
   std::string description() const { return description_; }
 
 private:
@@ -39,6 +39,7 @@ private:
   Kind kind_ = Kind::Sinusoidal;
   SimTK::Vec3 direction_G_{1, 0, 0};
   double distance_m_ = 0, duration_s_ = 1;
+  double peakSpeed_mPerS_ = 0;  // waypoints only
   SimTK::Spline_<SimTK::Vec3> spline_;
   std::string description_;
 };

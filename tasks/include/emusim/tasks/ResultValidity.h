@@ -23,8 +23,8 @@ struct ResultValidity {
 
 // Tolerances, with their reasons.
 struct ValidityTolerances {
-  // Beyond a joint's range: the stop allowance (JointRangeCheck::kStopAllowance_rad, 5 deg).
-  static constexpr double rangeExcess_deg = 5.0;
+  // Beyond a joint's range: the passive stop's allowance, 5 deg (JointRangeCheck.h gives why).
+  static constexpr double rangeExcess_deg = JointRangeCheck::kStopAllowance_rad * kDegPerRad;
   // The hands on their grasps and every constraint: the integrator holds positions to 1e-10
   // (constraint tolerance) and assembly to 1e-8 m; 1 um is 100 times that and still a
   // thousandth of a millimetre, far below anything a hand position means.
@@ -35,9 +35,10 @@ struct ValidityTolerances {
   // degenerate scene (a zero-radius wheel) left 0.39 N m. 1e-6 keeps eight orders of margin
   // above round-off and is a millionth of a newton metre, nothing a joint torque would notice.
   static constexpr double unactuatedResidual = 1e-6;
-  // The energy balance's mismatch: discretization of the trapezoidal integrals only (it falls
-  // with the recording interval). At most 1 % of the joint work int sum_i |tau_i u_i| dt, and
-  // never required below 1 mJ (a run that does almost no work).
+  // The energy balance's mismatch: the trapezoidal integrals' discretization (it falls with the
+  // recording interval) and the integrator's noise on the suit's integrated work (observed at
+  // most 1.7e-4 J of 23.7 J). At most 1 % of the joint work int sum_i |tau_i u_i| dt, and never
+  // required below 1 mJ (a run that does almost no work).
   static constexpr double energyResidualFraction = 0.01;
   static constexpr double energyResidualFloor_J = 1e-3;
 };

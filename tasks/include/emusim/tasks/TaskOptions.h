@@ -28,8 +28,9 @@ struct TaskOptions {
   // its tolerance) is an error (default). false: the run returns it with its failed verdicts in
   // TaskResult::validity, for diagnosis only.
   bool refuseInvalid = true;
-  // The kinematic phase's budget of integrator steps; 0: 20000 + 2000 per simulated second
-  // (TaskRunner.cpp). A motion that needs more is stopped with an error naming how far it got.
+  // The budget of integrator steps of the kinematic phase and of the replay, each; 0: 20000 +
+  // 2000 per simulated second (TaskRunner.cpp). A motion that needs more is stopped with an
+  // error naming how far it got.
   long maxIntegratorSteps = 0;
   std::string postureFile;          // empty: models/astronaut/initial_posture.xml
   std::string suitFile;             // empty: models/emu/suit.csv
