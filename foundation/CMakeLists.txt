@@ -5,7 +5,9 @@
 emusim_add_library(foundation
   SOURCES
     src/CsvTable.cpp
+    src/FileChecksum.cpp
     src/FileOutput.cpp
+    src/FolderLock.cpp
     src/ModelFiles.cpp
     src/NumberFormat.cpp
     src/StorageTable.cpp
