@@ -8,6 +8,7 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/OutputFolder.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/TaskBatch.h"
@@ -30,7 +31,6 @@
 #include <future>
 #include <iostream>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -45,8 +45,9 @@ const char* kUsage =
     "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition\n"
     "and writes DIR/summary.csv, DIR/checks.csv, DIR/report.md, one folder per condition\n"
     "(coordinates.mot in degrees, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv)\n"
-    "DIR/suit_major_loops.csv and DIR/figures/*.png. The study is built in a temporary folder beside DIR\n"
-    "and moved into place only when complete.\n"
+    "DIR/suit_major_loops.csv and DIR/figures/*.png. The study is built in a staging folder beside DIR\n"
+    "and moved into place only when complete; an existing DIR is replaced only if spartan_payload wrote\n"
+    "it and nothing in it has changed since.\n"
     "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
     "                     compliant_suited (default: all four)\n"
     "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
@@ -136,60 +137,6 @@ private:
   int go_ = -1;
 };
 
-// The file that marks a folder as a study this program wrote: only such a folder (or an empty
-// one) is ever replaced, so --output can never delete a user's other files.
-const char* kStudyMarker = ".emusim-study";
-
-// DIR as given, without a trailing slash ("out/" and "out" name the same folder).
-std::filesystem::path studyPath(const std::string& dir) {
-  std::filesystem::path p = std::filesystem::absolute(dir).lexically_normal();
-  if (!p.has_filename()) p = p.parent_path();
-  return p;
-}
-
-// Throws unless `dir` is absent, an empty folder or a study folder (it has the marker).
-void checkReplaceable(const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(dir, ec);
-  if (!fs::exists(st)) return;
-  if (!fs::is_directory(st))
-    throw emusim::Error(dir.string() + " exists and is not a folder; choose another --output");
-  if (fs::exists(dir / kStudyMarker)) return;
-  // A study of an earlier version has no marker: replaceable if it holds nothing but what a study
-  // writes.
-  static const std::set<std::string> studyEntries{"summary.csv", "checks.csv", "report.md", "figures", "figures.log",
-                                                  "suit_major_loops.csv", "sensitivity.csv", "sensitivity_findings.csv",
-                                                  "rigid_unsuited", "rigid_suited", "compliant_unsuited", "compliant_suited"};
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
-    if (!studyEntries.count(e.path().filename().string()))
-      throw emusim::Error(dir.string() + " exists and is not a study folder of spartan_payload (it holds " +
-                          e.path().filename().string() + "); it is left as it is: choose another --output or remove it");
-  if (ec) throw emusim::Error(dir.string() + ": cannot read the folder (" + ec.message() + ")");
-}
-
-// Replaces `dir` by the complete study in `tmp` (same parent folder). An old study there is moved
-// aside first and removed after; if the new one cannot be moved in, the old one is put back, so
-// a failure never leaves a mix of old and new conditions nor loses the old study.
-void installStudy(const std::filesystem::path& tmp, const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
-  const bool hadOld = fs::exists(fs::symlink_status(dir, ec));
-  if (hadOld) {
-    fs::rename(dir, old, ec);
-    if (ec) throw emusim::Error(dir.string() + ": cannot move the existing study aside (" + ec.message() + ")");
-  }
-  fs::rename(tmp, dir, ec);
-  if (ec) {
-    std::error_code back;
-    if (hadOld) fs::rename(old, dir, back);
-    throw emusim::Error(dir.string() + ": cannot move the new study into place (" + ec.message() + ")" +
-                        (hadOld && !back ? "; the old study is back in place" : ""));
-  }
-  fs::remove_all(old, ec);
-}
-
 int run(int argc, char** argv) {
   std::string dir;
   std::vector<std::string> conditions = emusim::studyConditions();
@@ -240,7 +187,9 @@ int run(int argc, char** argv) {
       throw Usage{"condition '" + c + "' is given twice"};
   }
   if (sensitivity && conditions.size() != emusim::studyConditions().size()) throw Usage{"--sensitivity needs all four conditions"};
-  checkReplaceable(studyPath(dir));  // before the simulations: fail fast
+  // Locked and checked before the simulations: a folder that may not be replaced fails at once.
+  // Everything goes into its staging folder, moved into place when complete (OutputFolder.h).
+  emusim::OutputFolder study(dir, "spartan_payload");
 
   const auto wall0 = std::chrono::steady_clock::now();
   const std::string taskFile = emusim::modelFile("tasks/spartan_payload.csv");
@@ -250,23 +199,9 @@ int run(int argc, char** argv) {
   base.hold_s = hold;
   base.equilibriumStart = !thesisStart;
   std::cout << "Spartan payload study: " << base.payload.path.description() << ", payload " << base.payload.mass_kg << " kg\n";
-  // Everything goes into a temporary folder beside DIR, moved into place when complete.
   namespace fs = std::filesystem;
-  const fs::path target = studyPath(dir);
-  checkReplaceable(target);
+  const fs::path tmp = study.stagingFolder(), target = study.target();
   std::error_code ec;
-  fs::create_directories(target.parent_path(), ec);
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the study's temporary folder");
-  struct Cleanup {
-    fs::path path;
-    bool keep = false;
-    ~Cleanup() {
-      std::error_code e;
-      if (!keep) fs::remove_all(path, e);
-    }
-  } cleanup{tmp};
   // The figures script starts now, to load while the simulations run (it draws on "go").
   std::unique_ptr<PlotProcess> plotter;
   if (figures) {
@@ -338,8 +273,6 @@ int run(int argc, char** argv) {
            "squared joint torques, no force left on the payload (drive removed); passive impedance is part of the joint "
            "torque, the suit is a load.\n";
   const std::string out = tmp.string();
-  emusim::writeFileAtomically(out + "/" + kStudyMarker,
-                              "This folder is a study written by spartan_payload; a new run with the same --output replaces it.\n");
   emusim::writeFileAtomically(out + "/summary.csv", emusim::summaryCsv(summary));
   emusim::writeFileAtomically(out + "/checks.csv", emusim::checksCsv(outcomes));
   emusim::writeFileAtomically(
@@ -365,8 +298,7 @@ int run(int argc, char** argv) {
     }
     figures_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  installStudy(tmp, target);
-  cleanup.keep = true;
+  study.commit();
   if (!figureError.empty())
     throw emusim::Error(figureError + "; the study's data files are in " + target.string() + ", see " + target.string() +
                         "/figures.log");

@@ -8,6 +8,7 @@ emusim_add_library(foundation
     src/FileChecksum.cpp
     src/FileOutput.cpp
     src/FolderLock.cpp
+    src/OutputFolder.cpp
     src/ModelFiles.cpp
     src/NumberFormat.cpp
     src/StorageTable.cpp

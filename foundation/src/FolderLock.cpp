@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,13 +25,22 @@ std::string holderOf(int fd) {
 }  // namespace
 
 bool FolderLock::tryLock(const std::string& lockFile, Mode mode, int& fd) {
-  fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd < 0) throw Error(lockFile + ": cannot open the lock file (" + std::strerror(errno) + ")");
-  if (::flock(fd, (mode == Mode::Exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) == 0) return true;
-  return false;
+  for (;;) {
+    fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd < 0) throw Error(lockFile + ": cannot open the lock file (" + std::strerror(errno) + ")");
+    if (::flock(fd, (mode == Mode::Exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) return false;
+    // An exclusive holder removes the file when it is done: a lock on a file that is no longer
+    // at the path is worth nothing, so then take the new file's.
+    struct stat held {}, atPath {};
+    if (::fstat(fd, &held) == 0 && ::stat(lockFile.c_str(), &atPath) == 0 && held.st_ino == atPath.st_ino &&
+        held.st_dev == atPath.st_dev)
+      return true;
+    ::close(fd);
+  }
 }
 
-FolderLock::FolderLock(const std::string& lockFile, const std::string& what, Mode mode) {
+FolderLock::FolderLock(const std::string& lockFile, const std::string& what, Mode mode)
+    : path_(lockFile), exclusive_(mode == Mode::Exclusive) {
   int fd = -1;
   if (!tryLock(lockFile, mode, fd)) {
     const std::string pid = holderOf(fd);
@@ -47,7 +57,9 @@ FolderLock::FolderLock(const std::string& lockFile, const std::string& what, Mod
 }
 
 FolderLock::~FolderLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+  if (fd_ < 0) return;
+  if (exclusive_) ::unlink(path_.c_str());  // while still held: see tryLock
+  ::close(fd_);  // closing releases the flock
 }
 
 }  // namespace emusim

@@ -3,6 +3,7 @@
 #include "emusim/foundation/CsvTable.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
+#include "emusim/foundation/OutputFolder.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/ToolMain.h"
@@ -40,8 +41,9 @@ const char* kUsage =
     "\n"
     "FILE: dynamometer recording, CSV time_s,angle_deg,torque_Nm (leading '#' lines are its\n"
     "provenance; torque positive when the suit pushes toward smaller angles), any number of\n"
-    "flexion-extension cycles, noisy. Writes into DIR (created; existing files of the same names\n"
-    "are replaced, all together or none):\n"
+    "flexion-extension cycles, noisy. Writes DIR whole (built beside it, moved into place when\n"
+    "complete; an existing DIR is replaced only if identify_suit_joint wrote it and nothing in it\n"
+    "has changed since; --data and --suit may not lie inside DIR):\n"
     "  NAME_major_loop.csv       major loop (angle_deg,torque_increasing_Nm,torque_decreasing_Nm)\n"
     "  NAME_reversal_curves.csv  reversal curves (reversal_angle_deg,angle_deg,torque_Nm); both\n"
     "                            can be named in suit.csv (major_loop_file, reversal_curve_file)\n"
@@ -160,48 +162,6 @@ void drawFigure(const std::string& folder, const std::string& joint) {
     throw emusim::Error("the figure script failed (" + script + "); nothing written (use --no-figure to skip the figure)");
 }
 
-fs::path withoutTrailingSeparator(const fs::path& p) {
-  std::string s = p.lexically_normal().string();
-  while (s.size() > 1 && s.back() == '/') s.pop_back();
-  return s;
-}
-
-// The files go to a scratch folder beside DIR; only a complete set is moved into DIR.
-class ScratchFolder {
-public:
-  // "DIR/" names DIR: without the trailing separator its filename() would be empty.
-  explicit ScratchFolder(const fs::path& target) : target_(withoutTrailingSeparator(target)) {
-    std::error_code ec;
-    if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
-      throw emusim::Error(target_.string() + " exists and is not a folder");
-    path_ = target_.parent_path() / (target_.filename().string() + ".partial-" + std::to_string(::getpid()));
-    fs::remove_all(path_, ec);
-    // Not create_directories: a missing parent is the user's typo, and nothing may be written.
-    if (!fs::create_directory(path_, ec))
-      throw emusim::Error("cannot create the folder " + path_.string() + " (does the folder it goes in exist?)");
-  }
-  ~ScratchFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const fs::path& path() const { return path_; }
-  void commit() {
-    std::error_code ec;
-    if (!fs::exists(target_, ec)) {
-      fs::rename(path_, target_);
-      return;
-    }
-    for (const auto& entry : fs::directory_iterator(path_)) fs::rename(entry.path(), target_ / entry.path().filename());
-  }
-
-private:
-  fs::path target_, path_;
-};
-
-
 emusim::IdentificationOptions identificationOptions(std::map<std::string, std::string>& opt) {
   emusim::IdentificationOptions o;
   if (opt.count("--reversal-threshold")) o.reversalThreshold_deg = parseNumber("--reversal-threshold", opt["--reversal-threshold"]);
@@ -283,7 +243,8 @@ int run(int argc, char** argv) {
   checkAnglesPlausible(rec, joint, suitFile);
   const emusim::SuitJointIdentification id = emusim::SuitJointIdentification::fromRecording(rec, options);
 
-  ScratchFolder out(opt["--output"]);
+  emusim::OutputFolder out(opt["--output"], "identify_suit_joint");
+  out.refuseInputsInside({{"--data", opt["--data"]}, {"--suit", suitFile}});
   emusim::IdentificationReport report;
   report.joint = joint;
   report.dataFile = opt["--data"];
@@ -294,22 +255,22 @@ int run(int argc, char** argv) {
   const std::string source = "# " + joint + " first-order reversal curves identified by identify_suit_joint from " +
                              report.dataFile + "\n# (" + report.modelSummary() + "; see report.md). Data provenance:\n" +
                              commentBlock(rec.provenance);
-  emusim::writeFileAtomically(out.file(report.majorLoopFile), majorLoopText(id.majorLoop(), joint, report.dataFile, rec.provenance));
-  emusim::writeFileAtomically(out.file(report.reversalCurveFile), curvesText(id.family().curves(), source));
-  emusim::writeFileAtomically(out.file(joint + "_measured_curves.csv"),
+  emusim::writeFileAtomically(out.path(report.majorLoopFile), majorLoopText(id.majorLoop(), joint, report.dataFile, rec.provenance));
+  emusim::writeFileAtomically(out.path(report.reversalCurveFile), curvesText(id.family().curves(), source));
+  emusim::writeFileAtomically(out.path(joint + "_measured_curves.csv"),
                               curvesText(asCurves(id.measuredCurves()),
                                          "# measured reversal curves of " + report.dataFile +
                                              " averaged onto the grid (noisy; for inspection, not a model file)\n"));
   // The report is about the files as written: both are read back with the ordinary readers.
-  emusim::MajorLoop::fromCsvFile(out.file(report.majorLoopFile));
-  const emusim::PreisachModel model = emusim::PreisachModel::fromReversalCurveFile(out.file(report.reversalCurveFile));
+  emusim::MajorLoop::fromCsvFile(out.path(report.majorLoopFile));
+  const emusim::PreisachModel model = emusim::PreisachModel::fromReversalCurveFile(out.path(report.reversalCurveFile));
   report.replay = emusim::RecordingReplay::run(model, rec, id.initialBranch());
-  emusim::writeFileAtomically(out.file(joint + "_replay.csv"), replayText(rec, report.replay));
-  emusim::writeFileAtomically(out.file("report.md"), report.markdown());
-  emusim::writeFileAtomically(out.file("report.csv"), report.csv());
+  emusim::writeFileAtomically(out.path(joint + "_replay.csv"), replayText(rec, report.replay));
+  emusim::writeFileAtomically(out.path("report.md"), report.markdown());
+  emusim::writeFileAtomically(out.path("report.csv"), report.csv());
   const bool suitWritten = emusim::writeSuitFileWithIdentifiedJoint(suitFile, joint, report.majorLoopFile,
-                                                                    report.reversalCurveFile, out.path().string());
-  if (!opt.count("--no-figure")) drawFigure(out.path().string(), joint);
+                                                                    report.reversalCurveFile, out.stagingFolder().string());
+  if (!opt.count("--no-figure")) drawFigure(out.stagingFolder().string(), joint);
   out.commit();
   std::cout << joint << ": " << report.modelSummary() << "\n"
             << "  reversals " << id.legs().reversalCount() << ", reversal curves used "

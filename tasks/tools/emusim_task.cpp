@@ -2,11 +2,13 @@
 // (.mot), the inverse-dynamics joint torques (.sto), cumulative joint work, the reported points
 // and the suit's share; and for the whole run summary.csv (work and torque range per condition
 // and coordinate) and checks.csv (drive, grasps, constraints, residual, energy balance, replay).
-// The output is built in DIR.tmp-PID and moved into place when complete.
+// The output goes through emusim::OutputFolder: built beside DIR, moved into place when complete,
+// and it replaces only a DIR that emusim_task wrote and nobody changed.
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/OutputFolder.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
@@ -38,13 +40,12 @@ const char* kUsage =
     "usage: emusim_task --task FILE --output DIR [--conditions C1,C2,...] [--jobs N] [--interval S] [--replay]\n"
     "                   [--no-figures]\n"
     "  --task FILE        a task file (models/tasks/*.csv), or the name of a shipped one (e.g. handwheel)\n"
-    "  --output DIR       folder to write (created; replaced only if an earlier emusim_task wrote it)\n"
+    "  --output DIR       folder to write (created; replaced only if emusim_task wrote it and nothing in it changed)\n"
     "  --conditions LIST  rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited (default: the file's)\n"
     "  --jobs N           threads (default: all cores)\n"
     "  --interval S       recording interval in s, in (0, 0.01] (default 0.01)\n"
     "  --replay           also run the ID -> FD round trip of every condition (checks.csv)\n"
     "  --no-figures       do not draw DIR/figures (plot_task.py, matplotlib)\n";
-const char* kMarker = ".emusim-task";
 
 struct Arguments {
   std::string task, output;
@@ -105,15 +106,6 @@ Arguments parse(int argc, char** argv) {
 std::string taskPath(const std::string& task) {
   if (task.find('/') != std::string::npos || task.find(".csv") != std::string::npos) return task;
   return emusim::modelFile("tasks/" + task + ".csv");
-}
-
-// DIR may be replaced only if it is absent, empty, or written by emusim_task before.
-void checkReplaceable(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw emusim::Error(dir.string() + " exists and is not a folder");
-  if (fs::is_empty(dir, ec) || fs::exists(dir / kMarker, ec)) return;
-  throw emusim::Error(dir.string() + " exists and was not written by emusim_task; it is left as it is: choose another --output");
 }
 
 // plot_task.py beside the models: the source tree's tasks/tools, or share/emusim when installed.
@@ -203,12 +195,9 @@ int run(int argc, char** argv) {
     o.recordInterval_s = a.interval_s;
     jobs.push_back({def.task, o});
   }
-  // "res/hw/" and "res/hw" are one folder: without the trailing separator its parent and the
-  // temporary folder beside it are right.
-  fs::path target = fs::path(a.output).lexically_normal();
-  if (!target.has_filename()) target = target.parent_path();
-  if (target.empty() || target == "." || target == "..") throw UsageError{"--output must name a folder, got '" + a.output + "'"};
-  checkReplaceable(target);
+  // Locked and checked before the simulations: a folder that may not be replaced fails at once.
+  emusim::OutputFolder out(a.output, "emusim_task");
+  out.refuseInputsInside({{"--task", def.file}});
   std::cout << "task " << def.task->name() << " (" << def.type << ", " << def.file << "): " << conditions.size()
             << " condition(s) on " << a.jobs << " thread(s)\n";
   std::vector<emusim::TaskRun> runs;
@@ -222,27 +211,15 @@ int run(int argc, char** argv) {
     throw emusim::Error(def.file + ": " + e.what());  // e.g. an unreachable target: name the task file
   }
   const std::string summary = summaryCsv(runs), checks = checksCsv(runs);  // non-finite: an error, nothing written
-  std::error_code ec;
-  fs::create_directories(target.parent_path().empty() ? fs::path(".") : target.parent_path(), ec);
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directory(tmp, ec)) throw emusim::Error(tmp.string() + ": cannot create the temporary folder");
-  try {
-    for (const emusim::TaskRun& r : runs) {
-      fs::create_directory(tmp / r.result.condition, ec);
-      emusim::writeConditionFiles(r.result, (tmp / r.result.condition).string());
-    }
-    emusim::writeFileAtomically((tmp / "summary.csv").string(), summary);
-    emusim::writeFileAtomically((tmp / "checks.csv").string(), checks);
-    if (a.figures) drawFigures(tmp.string());
-    emusim::writeFileAtomically((tmp / kMarker).string(), "Written by emusim_task from " + def.file + "\n");
-    fs::remove_all(target, ec);
-    fs::rename(tmp, target);
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
+  for (const emusim::TaskRun& r : runs) {
+    fs::create_directory(out.path(r.result.condition));
+    emusim::writeConditionFiles(r.result, out.path(r.result.condition));
   }
-  std::cout << "wrote " << target.string() << "/summary.csv, checks.csv and one folder per condition\n" << checks;
+  emusim::writeFileAtomically(out.path("summary.csv"), summary);
+  emusim::writeFileAtomically(out.path("checks.csv"), checks);
+  if (a.figures) drawFigures(out.stagingFolder().string());
+  out.commit();
+  std::cout << "wrote " << out.target().string() << "/summary.csv, checks.csv and one folder per condition\n" << checks;
   return 0;
 }
 

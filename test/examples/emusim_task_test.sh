@@ -13,7 +13,7 @@ rm -rf "$work" && mkdir -p "$work"
 check() {  # task-file conditions energy_tolerance_J replay_tolerance_deg [replay_drive_tolerance]
   local task=$1 conditions=$2 energy=$3 replay=$4 drive=${5:-5e-5} out="$work/$(basename "$1" .csv)"
   "$tool" --task "$task" --output "$out" --conditions "$conditions" --replay > "$out.log"
-  test -f "$out/.emusim-task"
+  test -f "$out/.emusim-output"
   for c in ${conditions//,/ }; do
     for f in coordinates.mot inverse_dynamics.sto cumulative_work.csv stick_points.csv; do test -s "$out/$c/$f"; done
   done
@@ -125,6 +125,6 @@ test -e "$work/not_ours/precious.txt"
 # A trailing slash names the same folder (the earlier output is replaced, not lost).
 "$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
 "$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
-test -f "$work/slash/checks.csv" && test -f "$work/slash/.emusim-task"
-test -z "$(ls -d "$work"/slash.tmp-* "$work"/slash/.tmp-* 2>/dev/null)"
+test -f "$work/slash/checks.csv" && test -f "$work/slash/.emusim-output"
+test -z "$(ls -A "$work" | grep -e "^\.slash\.emusim-")"  # no staging, old or lock file left
 echo "emusim_task: 3 task files run and checked, 8 bad task files and 7 bad command lines rejected"

@@ -88,22 +88,32 @@ expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir
 # condition folders, no temporary folders left beside it.
 "$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null || fail "rerun"
 [[ "$(ls "$dir/study" | grep -c _suited)" -eq 0 && -d "$dir/study/rigid_unsuited" ]] || fail "rerun left stale folders: $(ls "$dir/study")"
-[[ "$(ls -a "$dir" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "temporary folders left: $(ls -a "$dir")"
+[[ "$(ls -a "$dir" | grep -c -e '\.emusim-')" -eq 0 ]] || fail "staging, old or lock files left: $(ls -a "$dir")"
 # --output never deletes what is not a study: a folder with other files, or a file, is refused
 # (before any simulation) and left as it was; a trailing slash names the same folder.
 mkdir -p "$dir/mine" && echo "my notes" > "$dir/mine/notes.txt" && echo "a file" > "$dir/afile"
 for target in "$dir/mine" "$dir/afile"; do
   "$example" --output "$target" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "$target: exit 0"
-  grep -q "^error: $target exists and is not a" "$dir/stderr" || fail "$target: $(cat "$dir/stderr")"
+  grep -q "^error: $target exists and " "$dir/stderr" || fail "$target: $(cat "$dir/stderr")"
 done
 [[ "$(cat "$dir/mine/notes.txt")" == "my notes" && "$(ls "$dir/mine")" == "notes.txt" && "$(cat "$dir/afile")" == "a file" ]] ||
   fail "a refused --output was changed"
-# A study folder of an earlier version (no marker, only study files) is replaced.
-rm -f "$dir/study/.emusim-study"
-"$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" || fail "unmarked study: $(cat "$dir/stderr")"
-[[ -e "$dir/study/.emusim-study" ]] || fail "unmarked study: not replaced"
+# Names alone prove nothing: a user's folder holding only a report.md and figures/my_plot.png (the
+# names a study writes), or the marker of an earlier version (which lists no files), is refused.
+mkdir -p "$dir/lookalike/figures" && echo "mine" > "$dir/lookalike/report.md" && echo "png" > "$dir/lookalike/figures/my_plot.png"
+"$example" --output "$dir/lookalike" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "lookalike: exit 0"
+grep -q "was not written by spartan_payload" "$dir/stderr" || fail "lookalike: $(cat "$dir/stderr")"
+touch "$dir/lookalike/.emusim-study"
+"$example" --output "$dir/lookalike" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "old marker: exit 0"
+grep -q "marker .emusim-study of an earlier emusim" "$dir/stderr" || fail "old marker: $(cat "$dir/stderr")"
+[[ "$(cat "$dir/lookalike/report.md")" == "mine" && -f "$dir/lookalike/figures/my_plot.png" ]] || fail "lookalike was changed"
+# A file the user added to a study is kept: the next run is refused.
+echo "my notes" > "$dir/study/NOTES.md"
+"$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" && fail "NOTES.md: exit 0"
+grep -q "holds NOTES.md, which spartan_payload did not write" "$dir/stderr" || fail "NOTES.md: $(cat "$dir/stderr")"
+rm "$dir/study/NOTES.md"
 "$example" --output "$dir/study/" --conditions rigid_unsuited --no-figures > /dev/null 2> "$dir/stderr" || fail "trailing slash: $(cat "$dir/stderr")"
-[[ -d "$dir/study/rigid_unsuited" && "$(ls -a "$dir/study" | grep -c -e '\.tmp-' -e '\.old-')" -eq 0 ]] || fail "trailing slash: $(ls -a "$dir/study")"
+[[ -d "$dir/study/rigid_unsuited" && "$(ls -a "$dir" | grep -c -e '\.emusim-')" -eq 0 ]] || fail "trailing slash: $(ls -a "$dir")"
 # A study that fails in a later condition (a bad suit file breaks only the suited ones) writes
 # nothing and leaves the previous study untouched.
 rm -rf "$dir/models" && cp -r "$(dirname "$0")/../../models" "$dir/models"

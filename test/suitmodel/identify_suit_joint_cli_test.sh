@@ -53,10 +53,21 @@ grep -q "generated family" "$dir/major/report.md" || fail "major-loop report.md"
 [[ ! -e "$dir/major/joint_identification.png" ]] || fail "--no-figure drew a figure"
 # 'joint' is no joint of the shipped suit: no suit.csv, and stdout says so.
 [[ ! -e "$dir/major/suit.csv" ]] && grep -q "no suit.csv: 'joint' is no joint of" "$dir/stdout" || fail "major-loop run wrote or did not explain suit.csv"
-# Existing folder: the files are replaced, other files stay.
+# Existing folder: a rerun replaces the folder it wrote whole; a file the user added stops it,
+# and the folder is left as it is; so is a folder it did not write (a copy of models/emu/), and
+# an input inside the folder (its own suit.csv as --suit) is refused.
+"$tool" --data "$dir/major.csv" --output "$dir/major" --no-figure > /dev/null || fail "rerun into its own folder"
 touch "$dir/major/keep.txt"
-"$tool" --data "$dir/major.csv" --output "$dir/major" --no-figure > /dev/null || fail "rerun into an existing folder"
-[[ -e "$dir/major/keep.txt" && -s "$dir/major/joint_major_loop.csv" ]] || fail "rerun into an existing folder: files"
+"$tool" --data "$dir/major.csv" --output "$dir/major" --no-figure > /dev/null 2> "$dir/stderr" && fail "rerun over keep.txt: exit 0"
+grep -q "holds keep.txt, which identify_suit_joint did not write" "$dir/stderr" || fail "rerun over keep.txt: $(cat "$dir/stderr")"
+[[ -e "$dir/major/keep.txt" && -s "$dir/major/joint_major_loop.csv" ]] || fail "rerun over keep.txt: files changed"
+rm -rf "$dir/emu" && cp -r "$(dirname "$0")/../../models/emu" "$dir/emu"
+"$tool" --data "$sample" --joint elbow --output "$dir/emu" --no-figure > /dev/null 2> "$dir/stderr" && fail "into models/emu: exit 0"
+grep -q "exists and was not written by identify_suit_joint" "$dir/stderr" || fail "into models/emu: $(cat "$dir/stderr")"
+cmp -s "$dir/emu/suit.csv" "$(dirname "$0")/../../models/emu/suit.csv" || fail "into models/emu: suit.csv changed"
+"$tool" --data "$sample" --joint elbow --output "$dir/elbow" --suit "$dir/elbow/suit.csv" --no-figure > /dev/null 2> "$dir/stderr" &&
+  fail "--suit inside the output: exit 0"
+grep -q "lies inside --output" "$dir/stderr" || fail "--suit inside the output: $(cat "$dir/stderr")"
 
 expect_error() {  # expect_error NAME PATTERN ARGS...
   local name=$1 pattern=$2
@@ -68,7 +79,7 @@ expect_error() {  # expect_error NAME PATTERN ARGS...
   [[ "$(wc -l < "$dir/stderr")" -eq 1 ]] || fail "$name: expected one stderr line, got: $(cat "$dir/stderr")"
   grep -q "^error: .*$pattern" "$dir/stderr" || fail "$name: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
   [[ ! -e "$dir/out" ]] || fail "$name: the output folder was written"
-  compgen -G "$dir/out.partial*" > /dev/null && fail "$name: a scratch folder was left behind"
+  compgen -G "$dir/.out.emusim-*" > /dev/null && fail "$name: a staging or lock file was left behind"
 }
 data() { grep -v '^#' "$sample"; }
 data | awk -F, 'NR == 1 || $1 <= 5.5' > "$dir/ramp.csv"                       # 0 -> 115 only
@@ -99,9 +110,9 @@ expect_error "narrow range" "narrow.csv: the angle range .* deg is shorter than 
 expect_error "bad joint name" "--joint NAME may contain" --data "$sample" --joint "../x"
 expect_error "bad threshold" "--reversal-threshold expects a number > 0" --data "$sample" --reversal-threshold -1
 expect_error "unknown option" "unknown option '--speed'" --data "$sample" --speed 3
-"$tool" --data "$sample" --output "$dir/absent/out" --no-figure > /dev/null 2> "$dir/stderr" && fail "missing parent folder: exit code 0"
-grep -q "^error: cannot create the folder" "$dir/stderr" || fail "missing parent folder: $(cat "$dir/stderr")"
-[[ ! -e "$dir/absent" ]] || fail "missing parent folder: it was created"
+# Missing parent folders are created (and removed again by a run that fails: output_folder_test).
+"$tool" --data "$sample" --output "$dir/absent/deeper/out" --no-figure > /dev/null 2> "$dir/stderr" || fail "missing parents: $(cat "$dir/stderr")"
+[[ -s "$dir/absent/deeper/out/report.md" ]] || fail "missing parents: no report"
 "$tool" --help | grep -q "usage: identify_suit_joint" || fail "--help"
 
 if [[ $failures -ne 0 ]]; then

@@ -3,8 +3,9 @@
 // when the process ends in any way (a SIGKILL included), so a crashed run never leaves a folder
 // locked. Exclusive: one holder; shared: any number of shared holders and no exclusive one
 // (e.g. the array tasks of one Slurm sweep share the sweep folder, a local run takes it whole).
-// The lock file itself stays (removing it would let a third process lock a new file while the
-// second waits on the old one); it is a few bytes holding the last holder's process id.
+// An exclusive holder removes the lock file as it lets go (a process that locked the removed
+// file sees that it is no longer at the path and tries the new one); a shared lock's file stays.
+// The file holds the exclusive holder's process id, for the message of a process turned away.
 #include <string>
 
 namespace emusim {
@@ -22,6 +23,8 @@ public:
   static bool tryLock(const std::string& lockFile, Mode mode, int& fd);
 
 private:
+  std::string path_;
+  bool exclusive_ = true;
   int fd_ = -1;
 };
 
