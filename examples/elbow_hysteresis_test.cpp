@@ -11,6 +11,7 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/OutputFolder.h"
 #include "emusim/suitmodel/MajorLoopFile.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/suitmodel/SuitJointForce.h"
@@ -87,6 +88,8 @@ int run(int argc, char** argv) {
                    "Thesis section 4.1: the suited elbow driven through 35 -> 74 -> 45 -> 90 -> 35 deg in\n"
                    "Simbody. Writes DIR/everett_surface.csv, DIR/interface_t60.csv and the trace\n"
                    "(time_s,angle_deg,torque_Nm; default DIR/elbow_trace.csv, or TRACE.csv with --output).\n"
+                   "DIR is written whole and replaced only if elbow_hysteresis_test wrote it and nothing in it\n"
+                   "changed since; a TRACE.csv outside DIR must not exist yet.\n"
                    "  --smooth   C1 Everett cells instead of the thesis's bilinear ones\n";
       return 0;
     } else throw emusim::UsageError{"unknown option '" + emusim::printable(a) + "'"};
@@ -170,16 +173,33 @@ int run(int argc, char** argv) {
                  emusim::formatResult(s.everett_Nm(a * emusim::kRadPerDeg, b * emusim::kRadPerDeg), "everett_Nm",
                                       static_cast<std::size_t>((a - lo) * (a - lo + 1) / 2 + (b - lo) + 1)) + "\n";
 
-  // Only now, with every result computed, is the output folder created: a run that fails
-  // (a bad model file, a failed simulation) leaves nothing behind.
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
-    throw emusim::Error(dir + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
+  // Only now, with every result computed, is the output folder written (OutputFolder.h: built
+  // beside DIR, moved in whole; DIR replaced only if this example wrote it): a run that fails (a
+  // bad model file, a failed simulation) leaves nothing behind. A trace outside DIR is a file of
+  // its own: an existing one is never overwritten, and it is removed again if DIR fails.
+  emusim::OutputFolder out(dir, "elbow_hysteresis_test");
+  std::string traceOutside;
   if (tracePath.empty()) tracePath = dir + "/elbow_trace.csv";
-  emusim::writeFileAtomically(tracePath, trace);
-  emusim::writeFileAtomically(dir + "/everett_surface.csv", everett);
-  emusim::writeFileAtomically(dir + "/interface_t60.csv", interface60);
+  const std::filesystem::path traceRel =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(tracePath)).lexically_relative(std::filesystem::weakly_canonical(out.target()));
+  if (!traceRel.empty() && *traceRel.begin() != "..") {
+    std::filesystem::create_directories(std::filesystem::path(out.path(traceRel.string())).parent_path());
+    emusim::writeFileAtomically(out.path(traceRel.string()), trace);
+  } else {
+    if (std::filesystem::exists(std::filesystem::symlink_status(tracePath)))
+      throw emusim::Error("--output " + tracePath + " exists: elbow_hysteresis_test does not overwrite a file outside its " +
+                          "--output-dir; remove it or choose another --output");
+    emusim::writeFileAtomically(tracePath, trace);
+    traceOutside = tracePath;
+  }
+  emusim::writeFileAtomically(out.path("everett_surface.csv"), everett);
+  emusim::writeFileAtomically(out.path("interface_t60.csv"), interface60);
+  try {
+    out.commit();
+  } catch (...) {
+    if (!traceOutside.empty()) std::remove(traceOutside.c_str());
+    throw;
+  }
   std::cout << "wrote " << tracePath << ", " << dir << "/everett_surface.csv, " << dir << "/interface_t60.csv\n";
   return 0;
 }

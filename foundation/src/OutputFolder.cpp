@@ -205,7 +205,11 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& tool) : ta
         if (ec) throw Error(e.path().string() + ": cannot put the earlier output back at " + target_.string() + " (" + ec.message() + ")");
         std::cerr << "note: " << target_.string() << " put back from " << name << ", where a stopped run had moved it\n";
       } else if (whyNotReplaceableBy(e.path(), "").empty()) {
-        removeOutputFolder(e.path());  // DIR is there: the stopped run had moved its new output in
+        try {
+          removeOutputFolder(e.path());  // DIR is there: the stopped run had moved its new output in
+        } catch (const Error& error) {
+          std::cerr << "warning: " << error.what() << "\n";  // it stays aside; it does not stop this run
+        }
       }
     }
   }

@@ -19,6 +19,7 @@
 
 namespace {
 
+const char* kSignature = "written by emusim hysteresis_trace";
 const char* kUsage =
     "usage: hysteresis_trace --joint elbow|shoulder|knee|ankle|PATH --input FILE --output FILE\n"
     "                        [--initial ascending|descending] [model options]\n"
@@ -30,6 +31,8 @@ const char* kUsage =
     "angle) at the first row's angle; every change of direction is a reversal.\n"
     "Everett mode: writes alpha_deg,beta_deg,everett_Nm on a STEP_DEG grid over the triangle\n"
     "min <= beta <= alpha <= max (thesis Figure 4.2).\n"
+    "Both outputs start with the line '# written by emusim hysteresis_trace'; an existing FILE\n"
+    "without it, or FILE equal to an input, is not overwritten.\n"
     "\n"
     "Torque: N m, positive when the suit pushes the joint toward smaller angles.\n"
     "Model options:\n"
@@ -69,6 +72,10 @@ int run(int argc, char** argv) {
     opt[a] = argv[++i];
   }
   if (!opt.count("--output")) throw Usage{"--output FILE is required"};
+  emusim::requireReplaceableFile("--output", opt["--output"], kSignature,
+                                 {{"--input", opt.count("--input") ? opt["--input"] : ""},
+                                  {"--joint", opt.count("--joint") ? opt["--joint"] : ""},
+                                  {"--reversal-curves", opt.count("--reversal-curves") ? opt["--reversal-curves"] : ""}});
   if (opt.count("--joint") == opt.count("--reversal-curves"))
     throw Usage{"give exactly one of --joint and --reversal-curves"};
   if (opt.count("--everett") == opt.count("--input"))
@@ -135,7 +142,8 @@ int run(int argc, char** argv) {
       out += emusim::formatFullPrecision(angle_deg[r]) + "," + emusim::formatResult(torque, "torque_Nm", r + 1) + "\n";
     }
   }
-  emusim::writeFileAtomically(opt["--output"], out);
+  // The first line names the writer: an existing --output without it is not overwritten.
+  emusim::writeFileAtomically(opt["--output"], std::string("# ") + kSignature + "\n" + out);
   return 0;
 }
 

@@ -51,7 +51,8 @@ std::optional<RangeViolation> MotionInverseDynamics::rangeViolation(const Coordi
   return JointRangeCheck(model_).check(names, t.time_s, q, allowance_rad);
 }
 
-MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTrajectory& t) const {
+MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTrajectory& t,
+                                                         const std::function<void(std::size_t, std::size_t)>& onProgress) const {
   const auto& coords = model_.getCoordinates();
   const int n = model_.getNumCoordinates();
   if (t.q.ncol() != n || t.qdot.ncol() != n || t.qddot.ncol() != n ||
@@ -98,6 +99,8 @@ MotionInverseDynamicsResult MotionInverseDynamics::solve(const CoordinateTraject
         solver.solve(s, mobility, gravity ? model_.getGravity().getBodyForces(s) : noBodyForces, udot);
     r.maxUnbalanced = std::max(r.maxUnbalanced, sol.unactuatedResidual);
     r.moment.push_back(sol.tau);
+    const std::size_t done = static_cast<std::size_t>(f) + 1;
+    if (onProgress && (done % kProgressFrames == 0 || done == t.time_s.size())) onProgress(done, t.time_s.size());
   }
   return r;
 }

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -49,8 +50,20 @@ const char* kUsage =
     "  --gravity GX,GY,GZ    uniform gravity in the foot-restraint frame, m/s^2 (default 0,0,0: orbit)\n"
     "  --range-allowance DEG how far a coordinate may go past its URDF range before the motion is\n"
     "                        refused, in [0, 90] deg (default 5: the passive stop's allowance)\n"
+    "  --max-frames N        refuse a motion of more than N frames (default 200000: about 0.7 GB and\n"
+    "                        40 s; each frame holds about 3.2 kB); at most 10000000. A motion of more\n"
+    "                        than 20000 frames prints its progress on stderr\n"
+    "Outputs: FILE.sto and the summary are replaced only if inverse_dynamics wrote them, and never\n"
+    "when one is an input (--kinematics, --urdf, ...).\n"
     "Kinematics: CSV (rad, m) or OpenSim .mot/.sto; missing speeds and accelerations from a quintic GCV\n"
     "smoothing spline. Every coordinate needs a column.\n";
+
+// Frames a run may hold by default: the result takes about 3.2 kB per frame (1e6 frames: 3.2 GB
+// and 200 s on one core here), so 200000 frames (33 min at 100 Hz) is about 0.7 GB and 40 s.
+constexpr std::size_t kDefaultMaxFrames = 200000, kLargestMaxFrames = 10000000;
+// Every file this tool writes holds this text in its first lines: an existing file without it
+// is not replaced (FileOutput.h requireReplaceableFile).
+const char* kSignature = "emusim inverse_dynamics";
 
 struct Arguments {
   std::string urdf, kinematics, output, loopClosures, suitMass, suitJoints, summary;
@@ -59,6 +72,7 @@ struct Arguments {
   SimTK::Vec3 gravity{0, 0, 0};
   std::string gravityText = "0,0,0";
   double rangeAllowance_deg = 5.0;
+  std::size_t maxFrames = kDefaultMaxFrames;
 };
 
 SimTK::Vec3 parseGravity(const std::string& text) {
@@ -101,6 +115,14 @@ Arguments parseArguments(int argc, char** argv) {
       a.rangeAllowance_deg = std::strtod(text.c_str(), &end);
       if (text.empty() || *end != '\0' || !(a.rangeAllowance_deg >= 0 && a.rangeAllowance_deg <= 90))
         throw UsageError{"--range-allowance expects degrees in [0, 90], got '" + text + "'"};
+    }
+    else if (opt == "--max-frames") {
+      const std::string text = value();
+      char* end = nullptr;
+      const double n = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(n >= 1 && n <= static_cast<double>(kLargestMaxFrames)) || n != std::floor(n))
+        throw UsageError{"--max-frames expects an integer in [1, " + std::to_string(kLargestMaxFrames) + "], got '" + text + "'"};
+      a.maxFrames = static_cast<std::size_t>(n);
     }
     else if (opt == "--gravity") { a.gravityText = value(); a.gravity = parseGravity(a.gravityText); }
     else if (opt == "--help" || opt == "-h") { std::cout << kUsage; std::exit(0); }
@@ -148,14 +170,22 @@ constexpr double kLoopClosureTolerance = 1e-3;
 // simulation's (observed 1e-7 on the Spartan task's motion) and below a real mismatch.
 constexpr double kLoopClosureSpeedTolerance = 1e-2;
 
+// Progress on stderr for a long motion: every MotionInverseDynamics::kProgressFrames frames.
+std::function<void(std::size_t, std::size_t)> progressPrinter(const std::string& what) {
+  return [what](std::size_t done, std::size_t frames) {
+    if (frames <= 20000) return;
+    std::fprintf(stderr, "inverse_dynamics: %s: %zu of %zu frames (%.0f %%)\n", what.c_str(), done, frames, 100.0 * done / frames);
+  };
+}
+
 emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusim::HumanModel& model,
                                                  std::vector<emusim::SuitJoint> suitJoints,
-                                                 const emusim::CoordinateTrajectory& traj) {
+                                                 const emusim::CoordinateTrajectory& traj, const std::string& what) {
   const emusim::MotionInverseDynamics id(model, std::move(suitJoints), a.passive);
   if (const auto v = id.rangeViolation(traj, a.rangeAllowance_deg * emusim::kRadPerDeg))
     throw emusim::Error(a.kinematics + ": the motion leaves a joint's range: " + v->message() +
                         " (--range-allowance widens the allowance for a body known to move further)");
-  emusim::MotionInverseDynamicsResult r = id.solve(traj);
+  emusim::MotionInverseDynamicsResult r = id.solve(traj, progressPrinter(what));
   if (r.maxLoopClosureError > kLoopClosureTolerance)
     throw emusim::Error(a.kinematics + ": the motion does not keep both feet in the foot restraint: the loop closure is off by " +
                         emusim::formatFullPrecision(r.maxLoopClosureError) + " (m or rad; tolerance 1e-3); use --feet right " +
@@ -220,7 +250,7 @@ std::string summaryCsv(const emusim::HumanModel& model, const emusim::Coordinate
                        const emusim::MotionInverseDynamicsResult& unsuited, const emusim::MotionInverseDynamicsResult& suited) {
   using emusim::formatFullPrecision;
   std::string s =
-      "# What the suit costs for this motion, per coordinate. work: integral |tau*qdot| dt (thesis eq. 4.2), "
+      "# What the suit costs for this motion, per coordinate (written by emusim inverse_dynamics). work: integral |tau*qdot| dt (thesis eq. 4.2), "
       "net_work: integral tau*qdot dt; tau the net moment (N m) without the suit (no EMU mass, no suit torques) and "
       "with it; suit_cost = suited - unsuited. suit_work: the work done on the suit joint on this coordinate (J).\n"
       "coordinate,work_unsuited_J,work_suited_J,suit_cost_J,net_work_unsuited_J,net_work_suited_J,net_suit_cost_J,suit_work_J\n";
@@ -248,18 +278,25 @@ std::string summaryCsv(const emusim::HumanModel& model, const emusim::Coordinate
 
 int run(int argc, char** argv) {
   const Arguments a = parseArguments(argc, argv);
+  const std::vector<std::pair<std::string, std::string>> inputs{{"--kinematics", a.kinematics}, {"--urdf", a.urdf},
+      {"--loop-closures", a.loopClosures}, {"--suit-mass", a.suitMass}, {"--suit-joints", a.suitJoints}};
+  emusim::requireReplaceableFile("--output", a.output, kSignature, inputs);
+  if (a.suit) emusim::requireReplaceableFile("--summary", a.summary, kSignature, inputs);
   const emusim::UrdfDescription urdf = emusim::UrdfDescription::readFile(a.urdf);
   const std::unique_ptr<emusim::HumanModel> model = buildModel(a, urdf, a.suit);
   const emusim::KinematicsTable table = emusim::KinematicsTable::readFile(a.kinematics);
+  if (table.frameCount() > a.maxFrames)
+    throw emusim::Error(a.kinematics + ": " + std::to_string(table.frameCount()) + " frames, more than --max-frames " +
+                        std::to_string(a.maxFrames) + " (about 3.2 kB of memory per frame); raise --max-frames or split the motion");
   const emusim::CoordinateTrajectory traj = table.toCoordinates(*model);
   std::vector<emusim::SuitJoint> suitJoints;
   if (a.suit)
     suitJoints = emusim::SuitDefinition::readFile(a.suitJoints.empty() ? emusim::modelFile("emu/suit.csv") : a.suitJoints).joints();
-  const emusim::MotionInverseDynamicsResult result = solveChecked(a, *model, suitJoints, traj);
+  const emusim::MotionInverseDynamicsResult result = solveChecked(a, *model, suitJoints, traj, a.suit ? "suited" : "inverse dynamics");
   std::string summary;
   if (a.suit) {
     const std::unique_ptr<emusim::HumanModel> unsuitedModel = buildModel(a, urdf, false);
-    summary = summaryCsv(*model, traj, solveChecked(a, *unsuitedModel, {}, traj), result);
+    summary = summaryCsv(*model, traj, solveChecked(a, *unsuitedModel, {}, traj, "unsuited"), result);
   }
   // Both files or neither: the summary first, removed again if the table cannot be written.
   if (a.suit) emusim::writeFileAtomically(a.summary, summary);

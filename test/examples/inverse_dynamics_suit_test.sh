@@ -70,4 +70,24 @@ grep -q "is -20 deg, outside its range \[0, 150\] deg + 5 deg stop allowance" "$
 "$id" --urdf "$urdf" --kinematics "$work/hyper.mot" --output "$work/hyper.sto" --feet right --range-allowance 25 > /dev/null
 test -s "$work/hyper.sto"
 bad "--range-allowance expects degrees in .0, 90." --urdf "$urdf" --kinematics "$mot" --range-allowance 100
-echo "inverse_dynamics --suit: suit moments agree with the task's, bad input rejected"
+# Outputs never overwrite an input or a file the tool did not write (issue 19): the recording
+# as --output or --summary, or a user's file of the summary's name, are refused and unchanged.
+cp "$mot" "$work/recording.mot" && sum_before=$(md5sum < "$work/recording.mot")
+refused() {  # expected-message-fragment, then the arguments
+  local expect=$1; shift
+  set +e; "$id" "$@" > /dev/null 2> "$work/refused.err"; local rc=$?; set -e
+  [[ $rc -ne 0 ]] && grep -q -- "$expect" "$work/refused.err" || { echo "not refused ($*): exit $rc"; cat "$work/refused.err"; exit 1; }
+}
+refused "--output $work/recording.mot is the input of --kinematics" --urdf "$urdf" --kinematics "$work/recording.mot" --output "$work/recording.mot"
+refused "--summary $work/recording.mot is the input of --kinematics" --urdf "$urdf" --kinematics "$work/recording.mot" \
+  --output "$work/r.sto" --suit --summary "$work/recording.mot"
+echo "my notes" > "$work/mine_suit_cost.csv"
+refused "--summary $work/mine_suit_cost.csv exists and was not written by this tool" --urdf "$urdf" --kinematics "$mot" \
+  --output "$work/mine.sto" --suit
+[[ "$(md5sum < "$work/recording.mot")" == "$sum_before" && "$(cat "$work/mine_suit_cost.csv")" == "my notes" && ! -e "$work/mine.sto" ]] ||
+  { echo "a refused output changed a file"; exit 1; }
+# Its own earlier output is replaced.
+"$id" --urdf "$urdf" --kinematics "$mot" --output "$work/id.sto" --suit
+# The frame limit: the 1001-frame motion against --max-frames 1000, named with the numbers.
+bad "1001 frames, more than --max-frames 1000" --urdf "$urdf" --kinematics "$mot" --max-frames 1000
+echo "inverse_dynamics --suit: suit moments agree with the task's, bad input rejected, outputs protected"

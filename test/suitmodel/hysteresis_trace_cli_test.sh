@@ -11,25 +11,34 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 printf 'time_s,angle_deg\n0,35\n1,74\n2,45\n3,64\n4,80\n5,35\n' > "$dir/motion.csv"
 "$tool" --joint elbow --input "$dir/motion.csv" --output "$dir/trace.csv" || fail "good trace exited non-zero"
-[[ "$(head -1 "$dir/trace.csv")" == "angle_deg,torque_Nm" ]] || fail "trace header"
-[[ "$(wc -l < "$dir/trace.csv")" -eq 7 ]] || fail "trace must have one row per input row"
-[[ "$(sed -n 2p "$dir/trace.csv")" == 35,* ]] || fail "trace keeps the input order"
+[[ "$(head -1 "$dir/trace.csv")" == "# written by emusim hysteresis_trace" ]] || fail "trace signature line"
+[[ "$(sed -n 2p "$dir/trace.csv")" == "angle_deg,torque_Nm" ]] || fail "trace header"
+[[ "$(wc -l < "$dir/trace.csv")" -eq 8 ]] || fail "trace must have one row per input row"
+[[ "$(sed -n 3p "$dir/trace.csv")" == 35,* ]] || fail "trace keeps the input order"
 # Torque at 80 deg after the 74/45 minor loop is back on the major increasing branch: it equals
 # a direct ascent 35 -> 80 (wiping-out through the tool), printed with 17 digits.
 printf 'angle_deg\n35\n80\n' > "$dir/direct.csv"
 "$tool" --joint elbow --input "$dir/direct.csv" --output "$dir/direct_out.csv" || fail "direct run"
-[[ "$(sed -n 6p "$dir/trace.csv")" == "$(sed -n 3p "$dir/direct_out.csv")" ]] || fail "wiping-out through the tool"
+[[ "$(sed -n 7p "$dir/trace.csv")" == "$(sed -n 4p "$dir/direct_out.csv")" ]] || fail "wiping-out through the tool"
 
 "$tool" --joint knee --everett 10 --output "$dir/everett.csv" || fail "everett grid exited non-zero"
-[[ "$(head -1 "$dir/everett.csv")" == "alpha_deg,beta_deg,everett_Nm" ]] || fail "everett header"
+[[ "$(sed -n 2p "$dir/everett.csv")" == "alpha_deg,beta_deg,everett_Nm" ]] || fail "everett header"
 # 0..110 deg in 10-degree steps: 12 nodes, 12*13/2 = 78 rows with beta <= alpha.
-[[ "$(($(wc -l < "$dir/everett.csv") - 1))" -eq 78 ]] || fail "everett grid row count"
+[[ "$(($(wc -l < "$dir/everett.csv") - 2))" -eq 78 ]] || fail "everett grid row count"
 # The ankle is the thesis's linear fit (a zero-width loop, no memory): 0.068 N m/deg from 0 deg.
 printf 'angle_deg\n10\n-10\n10\n' > "$dir/ankle.csv"
 "$tool" --joint ankle --input "$dir/ankle.csv" --output "$dir/ankle_out.csv" || fail "ankle run"
-awk -F, 'NR > 1 { d = $2 - 0.068 * $1; if (d * d > 1e-20) { print "FAIL: ankle " $0; bad = 1 } } END { exit bad }' \
+awk -F, 'NR > 2 { d = $2 - 0.068 * $1; if (d * d > 1e-20) { print "FAIL: ankle " $0; bad = 1 } } END { exit bad }' \
   "$dir/ankle_out.csv" || failures=$((failures + 1))
 "$tool" --help | grep -q "usage: hysteresis_trace" || fail "--help"
+# Issue 19: the output never overwrites its input, nor a file the tool did not write; its own
+# earlier output is replaced.
+cp "$dir/motion.csv" "$dir/motion_copy.csv" && echo "my notes" > "$dir/notes.csv"
+"$tool" --joint elbow --input "$dir/motion_copy.csv" --output "$dir/motion_copy.csv" 2> "$dir/stderr" && fail "output = input: exit 0"
+grep -q "is the input of --input" "$dir/stderr" && cmp -s "$dir/motion.csv" "$dir/motion_copy.csv" || fail "output = input: $(cat "$dir/stderr")"
+"$tool" --joint elbow --input "$dir/motion.csv" --output "$dir/notes.csv" 2> "$dir/stderr" && fail "user's file: exit 0"
+grep -q "was not written by this tool" "$dir/stderr" && [[ "$(cat "$dir/notes.csv")" == "my notes" ]] || fail "user's file: $(cat "$dir/stderr")"
+"$tool" --joint elbow --input "$dir/motion.csv" --output "$dir/trace.csv" || fail "rerun over its own output"
 
 expect_error() {  # expect_error NAME PATTERN ARGS...
   local name=$1 pattern=$2
@@ -40,7 +49,7 @@ expect_error() {  # expect_error NAME PATTERN ARGS...
   [[ $rc -ne 0 ]] || fail "$name: exit code 0"
   [[ "$(wc -l < "$dir/stderr")" -eq 1 ]] || fail "$name: expected one stderr line, got: $(cat "$dir/stderr")"
   grep -q "^error: .*$pattern" "$dir/stderr" || fail "$name: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
-  [[ ! -e "$dir/out.csv" && ! -e "$dir/out.csv.partial" ]] || fail "$name: an output file was written"
+  [[ ! -e "$dir/out.csv" ]] && ! compgen -G "$dir/.out.csv.emusim-partial*" > /dev/null || fail "$name: an output file was written"
 }
 printf 'time_s,angle\n0,1\n' > "$dir/nocol.csv"
 printf 'angle_deg\n35\nforty\n' > "$dir/text.csv"
@@ -68,7 +77,7 @@ printf 'angle_deg,torque_increasing_Nm,torque_decreasing_Nm\n0,0,0\n1e-10,1,0.5\
 expect_error "loop spanning no angle" "too short for a grid" --joint "$dir/tinyloop.csv" --input "$dir/motion.csv"
 # A node spacing far larger than the range (segfault): one cell, a valid model.
 "$tool" --joint elbow --node-spacing 1e300 --input "$dir/motion.csv" --output "$dir/coarse.csv" || fail "node spacing 1e300"
-[[ "$(wc -l < "$dir/coarse.csv")" -eq 7 ]] || fail "node spacing 1e300: one row per input row"
+[[ "$(wc -l < "$dir/coarse.csv")" -eq 8 ]] || fail "node spacing 1e300: one row per input row (and the signature line)"
 # A data row starting with '#' was dropped as a comment: fewer output rows than input rows.
 printf '# provenance\nangle_deg\n35\n#50\n60\n' > "$dir/hashrow.csv"
 expect_error "row starting with #" "hashrow.csv:4.*'#50' is not a number" --joint elbow --input "$dir/hashrow.csv"

@@ -18,6 +18,8 @@
 #include "emusim/suitmodel/SuitJoint.h"
 #include "emusim/tasks/SuitJointAlongMotion.h"
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -39,8 +41,11 @@ public:
   // not a scalar coordinate), or when passive torques are asked of a model without them.
   MotionInverseDynamics(const HumanModel& model, std::vector<SuitJoint> suitJoints, bool includePassive);
 
-  // trajectory from KinematicsTable::toCoordinates on this model.
-  MotionInverseDynamicsResult solve(const CoordinateTrajectory& trajectory) const;
+  // trajectory from KinematicsTable::toCoordinates on this model. `onProgress(framesDone,
+  // frames)`, if given, is called every kProgressFrames frames and after the last.
+  MotionInverseDynamicsResult solve(const CoordinateTrajectory& trajectory,
+                                    const std::function<void(std::size_t, std::size_t)>& onProgress = {}) const;
+  static constexpr std::size_t kProgressFrames = 5000;
   // The first frame with a coordinate outside its URDF range by more than `allowance_rad`
   // (JointRangeCheck::kStopAllowance_rad: a recorded body may press a little past a population
   // range), described with its likely cause; nullopt when the motion is in range. A recording in
