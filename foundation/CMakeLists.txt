@@ -9,6 +9,7 @@ emusim_add_library(foundation
     src/ModelFiles.cpp
     src/NumberFormat.cpp
     src/StorageTable.cpp
+    src/TextFile.cpp
   SHARED)
 target_compile_definitions(emusim_foundation PRIVATE
   EMUSIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -5,6 +5,7 @@ emusim_add_library(suitmodel
     src/BranchFit.cpp
     src/DynamometerRecording.cpp
     src/EverettSurface.cpp
+    src/IdentificationOptions.cpp
     src/IdentificationReport.cpp
     src/IdentifiedSuitFile.cpp
     src/MajorLoop.cpp

@@ -15,6 +15,7 @@ emusim_add_library(tasks
     src/PayloadPath.cpp
     src/PayloadTaskOptions.cpp
     src/PayloadTranslationTask.cpp
+    src/PhysicalRange.cpp
     src/ResultValidity.cpp
     src/SceneBuilder.cpp
     src/SceneAssembly.cpp

@@ -2,7 +2,7 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/NumberFormat.h"
-#include "ReadWholeFile.h"
+#include "emusim/foundation/TextFile.h"
 
 #include <cmath>
 #include <cstring>
@@ -96,9 +96,7 @@ std::vector<std::string> headerNames(const char* line, const char* end, std::siz
 }  // namespace
 
 CsvTable CsvTable::readFile(const std::string& path) {
-  std::string text;
-  if (!detail::readWholeFile(path, text)) throw Error(path + ": cannot open file for reading");
-  return parse(text, path);
+  return parse(readTextFile(path, "CSV file"), path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& sourceName) {

@@ -3,7 +3,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/NumberFormat.h"
-#include "ReadWholeFile.h"
+#include "emusim/foundation/TextFile.h"
 
 #include <cctype>
 #include <cerrno>
@@ -236,9 +236,7 @@ void checkHeaderCounts(const HeaderCounts& counts, const StorageTable& t, const 
 }  // namespace
 
 StorageTable StorageTable::readFile(const std::string& path) {
-  std::string text;
-  if (!detail::readWholeFile(path, text)) throw Error(path + ": cannot open the storage file for reading");
-  return parse(text, path);
+  return parse(readTextFile(path, "storage file"), path);
 }
 
 StorageTable StorageTable::parse(const std::string& text, const std::string& sourceName) {

@@ -1,6 +1,7 @@
 #include "emusim/humanmodel/UrdfDescription.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/foundation/TextFile.h"
 #include "UrdfJointTree.h"
 #include "XmlBounds.h"
 
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
@@ -111,20 +111,6 @@ void checkInertial(const UrdfLink& link, const std::string& source) {
     throw Error(where + "zero mass with a nonzero inertia; got " + got.str());
 }
 
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the URDF file for reading");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size > static_cast<std::streamoff>(detail::kMaxXmlBytes))
-    throw Error(path + ": the URDF file has " + std::to_string(static_cast<long long>(size)) + " bytes, more than the " +
-                std::to_string(detail::kMaxXmlBytes) + " accepted");
-  in.seekg(0, std::ios::beg);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": error while reading the URDF file");
-  return text.str();
-}
 
 
 // A joint's rank in the file order; joints not found there come last.
@@ -277,7 +263,7 @@ const char* toString(UrdfJointType type) {
 }
 
 UrdfDescription UrdfDescription::readFile(const std::string& path) {
-  return parse(readWholeFile(path), path);
+  return parse(readTextFile(path, "URDF file"), path);
 }
 
 UrdfDescription UrdfDescription::parse(const std::string& xml, const std::string& sourceName) {

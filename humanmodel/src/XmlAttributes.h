@@ -2,13 +2,13 @@
 // Internal: reading the small XML side files of the astronaut model (loop closures, passive
 // joints, EMU mass properties, postures) with TinyXML, with errors naming file, line, element.
 #include "emusim/foundation/Error.h"
+#include "emusim/foundation/TextFile.h"
 #include "XmlBounds.h"
 
 #include <tinyxml.h>
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -19,13 +19,9 @@ namespace detail {
 class XmlFile {
 public:
   XmlFile(const std::string& path, const char* rootElement) : path_(path), doc_(path.c_str()) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open the XML file for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error(path + ": error while reading the XML file");
-    checkXmlBounds(text.str(), path);  // before TinyXML's recursive parser sees it
-    doc_.Parse(text.str().c_str());
+    const std::string text = readTextFile(path, "XML file");
+    checkXmlBounds(text, path);  // before TinyXML's recursive parser sees it
+    doc_.Parse(text.c_str());
     if (doc_.Error())
       throw Error(path + ": cannot read XML (" + std::string(doc_.ErrorDesc()) + " at line " +
                   std::to_string(doc_.ErrorRow()) + ")");

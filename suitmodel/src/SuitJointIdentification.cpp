@@ -272,19 +272,11 @@ double secondDifferenceNoise(const std::vector<double>& a) {
   return d2[d2.size() / 2] / 0.6745 / std::sqrt(6.0);
 }
 
-void checkOptions(const IdentificationOptions& o) {
-  const double positive[] = {o.reversalThreshold_deg, o.saturationBand_deg, o.gridSpacing_deg, o.fitWindow_spacings,
-                             o.minLoopAreaStandardErrors};
-  for (double v : positive)
-    if (!(v > 0) || !std::isfinite(v)) throw Error("identification options: every angle, window and factor must be finite and > 0");
-  if (o.minSamplesPerNode < 2) throw Error("identification options: minSamplesPerNode must be >= 2 (a line needs two)");
-}
-
 }  // namespace
 
 SuitJointIdentification SuitJointIdentification::fromRecording(const DynamometerRecording& rec,
                                                                const IdentificationOptions& o) {
-  checkOptions(o);
+  o.validate();
   SuitJointIdentification id;
   id.legs_ = RecordingLegs::find(rec, o.reversalThreshold_deg * kRadPerDeg, o.saturationBand_deg * kRadPerDeg);
   const double m = id.legs_.minAngle_rad(), M = id.legs_.maxAngle_rad(), h = o.gridSpacing_deg * kRadPerDeg;

@@ -1,6 +1,7 @@
 #include "SweepText.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/foundation/TextFile.h"
 
 #include <cmath>
 #include <cstdio>
@@ -35,13 +36,7 @@ std::string csvRow(const std::vector<std::string>& fields) {
   return row + "\n";
 }
 
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string readWholeFile(const std::string& path) { return readTextFile(path, "file"); }
 
 double parseExactNumber(const std::string& text, const std::string& what) {
   const char* begin = text.c_str();

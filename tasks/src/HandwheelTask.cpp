@@ -3,6 +3,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/AxisMotion.h"
 #include "emusim/tasks/HandSpeed.h"
+#include "emusim/tasks/PhysicalRange.h"
 #include "emusim/tasks/UnitDirection.h"
 
 #include <algorithm>
@@ -11,7 +12,8 @@
 namespace emusim {
 
 namespace {
-constexpr double kMaxTurn_rad = 10 * 2 * M_PI;  // ten revolutions either way (the task file's bound)
+// The task file's turn_angle bound (PhysicalRange.h), in radians.
+constexpr PhysicalRange kTurnRange_rad{kTurnRange_deg.min * M_PI / 180, kTurnRange_deg.max * M_PI / 180};
 }  // namespace
 
 HandwheelTask::HandwheelTask(const HandwheelParameters& parameters, std::string name)
@@ -23,11 +25,14 @@ HandwheelTask::HandwheelTask(const HandwheelParameters& parameters, std::string 
   positive(p_.radius_m, "wheel radius (m)");
   positive(p_.mass_kg, "wheel mass (kg)");
   positive(p_.duration_s, "duration (s)");
-  if (!(std::abs(p_.angle_rad) > 0) || !std::isfinite(p_.angle_rad)) throw Error("task " + name_ + ": the turn angle must not be zero");
+  // The range first: a huge angle is out of range, not "zero" (as an overflow to inf once said).
+  const std::string who = "task " + name_;
+  kSizeRange_m.require(p_.radius_m, who, "wheel radius (wheel_radius)", "m");
+  kMassRange_kg.require(p_.mass_kg, who, "wheel mass (wheel_mass)", "kg");
+  kTurnRange_rad.require(p_.angle_rad, who, "turn angle (angle_rad, at most 10 turns either way)", "rad");
+  if (p_.angle_rad == 0) throw Error(who + ": the turn angle must not be zero");
   if (!(p_.bearingDamping_NmsPerRad >= 0) || !std::isfinite(p_.bearingDamping_NmsPerRad))
     throw Error("task " + name_ + ": the bearing damping must be >= 0 N m s/rad");
-  if (!(std::abs(p_.angle_rad) <= kMaxTurn_rad))
-    throw Error("task " + name_ + ": the turn angle must be at most 10 turns (3600 deg) either way");
   // The knob's peak speed, the radius times the turn's peak rate, must be one a hand can follow.
   const double peakKnobSpeed_mPerS =
       p_.radius_m * PayloadPath::sinusoidalVelocity(SimTK::Vec3(1, 0, 0), p_.angle_rad, p_.duration_s).peakSpeed();

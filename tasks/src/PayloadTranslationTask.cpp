@@ -2,6 +2,7 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/PathMotion.h"
+#include "emusim/tasks/PhysicalRange.h"
 
 #include <cmath>
 
@@ -9,13 +10,17 @@ namespace emusim {
 
 PayloadTranslationTask::PayloadTranslationTask(const PayloadParameters& parameters, std::string name)
     : p_(parameters), name_(std::move(name)) {
-  if (!(p_.mass_kg > 0) || !std::isfinite(p_.mass_kg)) throw Error("payload task: payload mass must be > 0 kg");
-  for (int i = 0; i < 3; ++i)
-    if (!(p_.size_m[i] > 0) || !std::isfinite(p_.size_m[i])) throw Error("payload task: payload box sizes must be > 0 m");
-  if (!(p_.inertiaScale > 0) || !std::isfinite(p_.inertiaScale))
-    throw Error("payload task: the payload inertia scale must be > 0");
+  // The task file's bounds (PhysicalRange.h), for parameters set in code too: a size of 1e154 m
+  // or a mass of 5e-324 kg would otherwise end in Simbody's "Inertia matrix contains a NaN".
+  const std::string who = "payload task '" + name_ + "'";
+  kMassRange_kg.require(p_.mass_kg, who, "payload mass (payload_mass)", "kg");
+  const char* sizes[3] = {"payload size (payload_size_x)", "payload size (payload_size_y)", "payload size (payload_size_z)"};
+  for (int i = 0; i < 3; ++i) kSizeRange_m.require(p_.size_m[i], who, sizes[i], "m");
+  kInertiaScaleRange.require(p_.inertiaScale, who, "payload inertia scale (payload_inertia_scale)", "1");
   if (!std::isfinite(p_.graspOffsetX_m) || !std::isfinite(p_.graspOffsetY_m))
-    throw Error("payload task: the grasp offset must be finite");
+    throw Error(who + ": the grasp offset must be finite");
+  kGraspOffsetRange_m.require(p_.graspOffsetX_m, who, "grasp offset (grasp_offset_x)", "m");
+  kGraspOffsetRange_m.require(p_.graspOffsetY_m, who, "grasp offset (grasp_offset_y)", "m");
   p_.path.requireHandSpeed("payload task");  // the hands move with the payload
 }
 

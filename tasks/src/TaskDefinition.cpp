@@ -4,11 +4,14 @@
 #include "emusim/tasks/HandwheelTask.h"
 #include "emusim/tasks/ModuleExtractionTask.h"
 #include "emusim/tasks/PayloadTranslationTask.h"
+#include "emusim/tasks/PhysicalRange.h"
 #include "emusim/tasks/TaskFile.h"
 
 #include <cmath>
 #include <functional>
 #include <map>
+#include <sstream>
+#include <utility>
 
 namespace emusim {
 namespace {
@@ -49,15 +52,20 @@ constexpr ParameterSpec::Bound A = ParameterSpec::Bound::Any, P = ParameterSpec:
                                 Z = ParameterSpec::Bound::NonZero;
 
 // Physical bounds of every number (ParameterSpec::min, max), in the row's unit: what the model
-// can stand for, not what is likely. Masses from 10 g to 10 t (the sweep's payload range; the
-// heaviest object moved by hand in EVA, Intelsat VI in 1992, was about 4 t); sizes and radii
-// from 1 cm to 5 m; a hand path of at most 1 m (the arms' reach from any start); durations from
-// 0.1 s to 1 h; a turn of at most 10 revolutions; direction components up to 1e300 either way
-// (they are normalised robustly: scaled by the largest component first).
+// can stand for, not what is likely. Masses, sizes, durations and the turn as in PhysicalRange.h
+// (which the task constructors check too); a hand path of at most 1 m (the arms' reach from any
+// start); direction components up to 1e300 either way (they are normalised robustly: scaled by
+// the largest component first).
 constexpr double kDirection = 1e300;
 const std::vector<ParameterSpec> kCommon{{"task_type", "-", true}, {"driven_body", "-", true}, {"conditions", "-", false},
                                          {"locks", "-", false},     {"holds", "-", false},
                                          {"settle_duration", "s", false, N, 0, 600}};
+
+std::string shortText(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 std::vector<ParameterSpec> with(std::vector<ParameterSpec> own) {
   own.insert(own.end(), kCommon.begin(), kCommon.end());
@@ -69,19 +77,19 @@ SimTK::Vec3 vec(const TaskFile& f, const std::string& prefix) {
 }
 
 PayloadParameters payloadParameters(const TaskFile& f) {
-  f.validate(with({{"payload_mass", "kg", true, P, 0.01, 1e4},
-                   {"payload_size_x", "m", true, P, 0.01, 5},
-                   {"payload_size_y", "m", true, P, 0.01, 5},
-                   {"payload_size_z", "m", true, P, 0.01, 5},
+  f.validate(with({{"payload_mass", "kg", true, P, kMassRange_kg.min, kMassRange_kg.max},
+                   {"payload_size_x", "m", true, P, kSizeRange_m.min, kSizeRange_m.max},
+                   {"payload_size_y", "m", true, P, kSizeRange_m.min, kSizeRange_m.max},
+                   {"payload_size_z", "m", true, P, kSizeRange_m.min, kSizeRange_m.max},
                    {"path_waypoints", "-", false},
                    {"path_distance", "m", false, A, -1, 1},
-                   {"path_duration", "s", false, P, 0.1, 3600},
+                   {"path_duration", "s", false, P, kDurationRange_s.min, kDurationRange_s.max},
                    {"path_direction_x", "1", false, A, -kDirection, kDirection},
                    {"path_direction_y", "1", false, A, -kDirection, kDirection},
                    {"path_direction_z", "1", false, A, -kDirection, kDirection},
-                   {"payload_inertia_scale", "1", false, P, 0.01, 100},
-                   {"grasp_offset_x", "m", false, A, -1, 1},
-                   {"grasp_offset_y", "m", false, A, -1, 1}}));
+                   {"payload_inertia_scale", "1", false, P, kInertiaScaleRange.min, kInertiaScaleRange.max},
+                   {"grasp_offset_x", "m", false, A, kGraspOffsetRange_m.min, kGraspOffsetRange_m.max},
+                   {"grasp_offset_y", "m", false, A, kGraspOffsetRange_m.min, kGraspOffsetRange_m.max}}));
   PayloadParameters p;
   p.mass_kg = f.number("payload_mass");
   p.size_m = vec(f, "payload_size");
@@ -92,13 +100,24 @@ PayloadParameters payloadParameters(const TaskFile& f) {
     // A waypoint file is the whole path: a distance or duration beside it would be ignored.
     for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
       if (f.has(n)) throw Error(f.path() + ": '" + n + "' has no effect beside path_waypoints (the waypoint file is the whole path)");
-    p.path = PayloadPath::fromWaypointFile(f.filePath("path_waypoints"));
+    const std::string file = f.filePath("path_waypoints");
+    p.path = PayloadPath::fromWaypointFile(file);
     // The settle phase holds the payload where the path ends: the path must end at rest there,
     // or its speed would drop to zero in one instant (1 mm/s: slower than any hand motion).
     const double endSpeed = p.path.velocity_G(p.path.duration_s()).norm();
     if (f.number("settle_duration", 0.0) > 0 && !(endSpeed <= 1e-3))
       throw Error(f.where("settle_duration") + ": a settle phase needs the waypoint path to end at rest, and it ends at " +
                   std::to_string(endSpeed) + " m/s (end it with waypoints that stay put, or set no settle)");
+    // The payload is held still before the path and after it: a path that starts or ends moving
+    // jumps in speed there, which the integrator cannot follow (a two-row file, a straight line,
+    // did so at its end: "unable to advance time past 10"). Refused here, at the file's row.
+    const double startSpeed = p.path.velocity_G(0.0).norm();
+    for (const auto& [speed, row] : {std::make_pair(startSpeed, std::string("first row (time_s = 0)")),
+                                     std::make_pair(endSpeed, "last row (time_s = " + shortText(p.path.duration_s()) + ")")})
+      if (!(speed <= 1e-3))
+        throw Error(file + ": " + row + ": the path through the waypoints moves at " + shortText(speed) +
+                    " m/s there, and a payload path must start and end at rest (at most 1 mm/s): begin and end it with "
+                    "waypoints that stay put (a two-row file is a straight line at constant speed)");
   } else {
     for (const char* n : {"path_distance", "path_duration", "path_direction_x", "path_direction_y", "path_direction_z"})
       if (!f.has(n)) throw Error(f.path() + ": missing parameter '" + n + "' (or name a path_waypoints file)");
@@ -120,7 +139,7 @@ std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& nam
                    {"rail_direction_y", "1", true, A, -kDirection, kDirection},
                    {"rail_direction_z", "1", true, A, -kDirection, kDirection},
                    {"pull_distance", "m", true, P, 0.001, 1},
-                   {"pull_duration", "s", true, P, 0.1, 3600},
+                   {"pull_duration", "s", true, P, kDurationRange_s.min, kDurationRange_s.max},
                    {"rail_damping", "N s/m", true, N, 0, 1e5}}));
   ModuleParameters p;
   p.mass_kg = f.number("module_mass");
@@ -134,16 +153,16 @@ std::shared_ptr<const Task> moduleTask(const TaskFile& f, const std::string& nam
 
 std::shared_ptr<const Task> handwheelTask(const TaskFile& f, const std::string& name) {
   f.validate(with({{"hand", "-", true},
-                   {"wheel_radius", "m", true, P, 0.01, 5},
-                   {"wheel_mass", "kg", true, P, 0.01, 1e4},
+                   {"wheel_radius", "m", true, P, kSizeRange_m.min, kSizeRange_m.max},
+                   {"wheel_mass", "kg", true, P, kMassRange_kg.min, kMassRange_kg.max},
                    {"wheel_axis_x", "1", true, A, -kDirection, kDirection},
                    {"wheel_axis_y", "1", true, A, -kDirection, kDirection},
                    {"wheel_axis_z", "1", true, A, -kDirection, kDirection},
                    {"knob_direction_x", "1", true, A, -kDirection, kDirection},
                    {"knob_direction_y", "1", true, A, -kDirection, kDirection},
                    {"knob_direction_z", "1", true, A, -kDirection, kDirection},
-                   {"turn_angle", "deg", true, Z, -3600, 3600},
-                   {"turn_duration", "s", true, P, 0.1, 3600},
+                   {"turn_angle", "deg", true, Z, kTurnRange_deg.min, kTurnRange_deg.max},
+                   {"turn_duration", "s", true, P, kDurationRange_s.min, kDurationRange_s.max},
                    {"bearing_damping", "N m s/rad", true, N, 0, 1e4}}));
   HandwheelParameters p;
   p.hand = f.text("hand");

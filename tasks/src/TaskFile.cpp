@@ -11,11 +11,12 @@
 namespace emusim {
 namespace {
 
+// The whole text must be the number: strtod stops at an embedded NUL ("0.12\0junk").
 bool parseNumber(const std::string& text, double& value) {
   const char* begin = text.c_str();
   char* end = nullptr;
   value = std::strtod(begin, &end);
-  return end != begin && *end == '\0' && std::isfinite(value);
+  return end != begin && end == begin + text.size() && std::isfinite(value);
 }
 
 }  // namespace
@@ -23,10 +24,15 @@ bool parseNumber(const std::string& text, double& value) {
 TaskFile TaskFile::read(const std::string& path) {
   const CsvTable t = CsvTable::readFile(path);
   const auto names = t.textColumn("parameter"), values = t.textColumn("value"), units = t.textColumn("unit");
-  t.columnIndex("source");  // every value carries its source
+  const auto sources = t.textColumn("source");  // every value carries its source
   TaskFile f;
   f.path_ = path;
-  for (std::size_t r = 0; r < t.rowCount(); ++r) f.rows_.push_back({names[r], values[r], units[r], static_cast<int>(t.lineOfRow(r))});
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    if (sources[r].empty())
+      throw Error(path + ":" + std::to_string(t.lineOfRow(r)) + ": parameter '" + printable(names[r]) +
+                  "': the source column is empty (say where the value comes from, or why it is chosen)");
+    f.rows_.push_back({names[r], values[r], units[r], static_cast<int>(t.lineOfRow(r))});
+  }
   return f;
 }
 

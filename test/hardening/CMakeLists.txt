@@ -5,3 +5,11 @@ emusim_add_test(hardening_tests
   SOURCES hardening_suitmodel_test.cpp hardening_humanmodel_test.cpp
   DEPENDS emusim::humanmodel emusim::suitmodel
   TIMEOUT 120)
+
+# Issue 19: each bad input gets one error naming its file, row, parameter or value.
+if(TARGET emusim::tasks)
+  emusim_add_test(input_messages_tests
+    SOURCES input_messages_test.cpp
+    DEPENDS emusim::tasks emusim::humanmodel emusim::suitmodel
+    TIMEOUT 120)
+endif()

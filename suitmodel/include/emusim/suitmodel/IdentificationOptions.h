@@ -4,6 +4,12 @@
 
 namespace emusim {
 
+// The smallest reversal threshold accepted (deg). A dynamometer's angle is read to about
+// 0.01 deg at best (encoder and printed resolution; the shipped sample is rounded to 1e-4 deg
+// and has 0.05 deg of noise): a threshold below that declares a reversal at every jitter of
+// the reading, so the legs would be a sample or two long instead of the motion's.
+constexpr double kMinReversalThreshold_deg = 0.01;
+
 struct IdentificationOptions {
   // Reversal rule (hysteresis on the angle): while rising, the running maximum becomes a
   // reversal once the angle has fallen this far below it (and mirrored while falling). It must
@@ -23,6 +29,11 @@ struct IdentificationOptions {
   int minSamplesPerNode = 3;
   // The loop must enclose an area of at least this many standard errors (else: not hysteretic).
   double minLoopAreaStandardErrors = 3.0;
+
+  // Throws emusim::Error naming the option and its bound: an angle, window or factor that is
+  // not finite and > 0, a reversal threshold below kMinReversalThreshold_deg, fewer than 2
+  // samples per node. SuitJointIdentification::fromRecording calls it.
+  void validate() const;
 };
 
 }  // namespace emusim

@@ -26,6 +26,7 @@ public:
   HandwheelTask(const HandwheelParameters& parameters, std::string name);
   std::string name() const override { return name_; }
   double duration_s() const override { return p_.duration_s; }
+  const HandwheelParameters& parameters() const { return p_; }  // axis and knob direction made unit
   // The wheel's centre is placed so that the hand's centre of mass is on the knob at the start;
   // the knob's path is checked for reach every 5 degrees of the turn (at least 8 points).
   void addToScene(SceneBuilder& scene) const override;
