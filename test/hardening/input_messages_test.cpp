@@ -17,6 +17,8 @@
 #include "../suitmodel/test_support.h"
 #include "HardeningSupport.h"
 
+#include "../tasks/OneSecondWheel.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -54,12 +56,9 @@ std::string withRow(const std::string& text, const std::string& parameter, const
   return text.substr(0, at + 1) + row + text.substr(end);
 }
 
+// The tests' quick wheel, turned a quarter turn in 4 s.
 HandwheelParameters wheel() {
-  HandwheelParameters p;
-  p.radius_m = 0.12;
-  p.mass_kg = 2;
-  p.axis_G = SimTK::Vec3(0, 0, 1);
-  p.knobDirection_G = SimTK::Vec3(1, 0, 0);
+  HandwheelParameters p = emusim_test::oneSecondWheel();
   p.angle_rad = M_PI / 2;
   p.duration_s = 4;
   return p;
