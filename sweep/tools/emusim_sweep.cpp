@@ -82,6 +82,7 @@ void checkModes(const Arguments& a) {
   if (a.engine != "local" && a.engine != "slurm") throw UsageError{"unknown --engine '" + a.engine + "' (local or slurm)"};
   if (a.slurmOption && (a.engine != "slurm" || a.haveRuns || a.prepare))
     throw UsageError{"--runs-per-task, --cpus-per-task, --partition, --max-running and --no-wait need --engine slurm"};
+  if (a.engine == "slurm") emusim::validateSlurmOptions(a.slurm);  // before DIR is prepared
 }
 
 Arguments parse(int argc, char** argv) {
