@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # emusim_sweep through a real Slurm cluster (one node, this machine; slurm_cluster.sh starts it
 # from Debian's slurm-wlm and munge and stops it at the end, also on failure):
+#   0. a bad --partition: one error line, and DIR is not written at all;
 #   1. a 24-run sweep with the local engine;
 #   2. the same sweep with --engine slurm (job array, 4 runs per array task) in a folder whose
 #      name has a '%', a '%a' and a backslash: its collected sweep.csv equals the local one byte
@@ -42,6 +43,13 @@ check_logs() {
   [[ ! -e "$dir/slurm/%A_%a.out" ]] || { echo "a literal %A_%a.out in $dir/slurm: patterns were off"; exit 1; }
 }
 job_of() { sed -n 's/.*Slurm job \([0-9]*\):.*/\1/p' "$1" | head -1; }
+
+# A bad option is an error before anything is written: DIR is not even prepared.
+if "$sweep_tool" --sweep "$work/sweep.csv" --output "$work/bad" --engine slurm --partition 'gpu;rm' 2> "$work/bad.err"; then
+  echo "a bad partition was accepted"; exit 1
+fi
+grep -qx "error: slurm engine: a partition name has letters, digits and _ - . , only, got 'gpu;rm'" "$work/bad.err"
+[[ ! -e "$work/bad" ]] || { echo "a bad partition left files: $(find "$work/bad")"; exit 1; }
 
 "$sweep_tool" --sweep "$work/sweep.csv" --output "$work/local" --jobs 2 > "$work/local.log"
 test -s "$work/local/sweep.csv"
@@ -91,11 +99,14 @@ sed 's|^grid:path_duration,.*|grid:path_duration,10,s,one value: 6 runs|' "$work
 queued=$work/queued
 "$sweep_tool" --sweep "$work/small.csv" --output "$queued" --engine slurm --max-running 1 --no-wait > "$work/queued.log"
 first=$(job_of "$work/queued.log")
-scontrol hold "$first"
+# hold/release exit 1 when a task has already finished ("Job has already finished"); the
+# held tasks are checked instead.
+scontrol hold "$first" || true
+squeue -h -j "$first" -t PD -o %r | grep -q JobHeld || { echo "job $first was not held"; exit 1; }
 for _ in $(seq 300); do [[ -z "$(squeue -h -t R,CG -j "$first" 2> /dev/null)" ]] && break; sleep 0.2; done
 "$sweep_tool" --sweep "$work/small.csv" --output "$queued" --engine slurm --runs-per-task 3 > "$work/queued2.log"
 cat "$work/queued2.log"
-scontrol release "$first"
+scontrol release "$first" || true
 for _ in $(seq 600); do [[ -z "$(squeue -h -j "$first" 2> /dev/null)" ]] && break; sleep 0.2; done
 check_logs "$queued" "$first" 6
 for k in 0 1 2 3 4 5; do
