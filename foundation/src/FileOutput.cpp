@@ -29,6 +29,9 @@ std::string temporaryBeside(const std::string& path) {
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string partial = temporaryBeside(path);
   const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == ENAMETOOLONG)
+    throw Error(path + ": cannot open for writing: the name is too long for the temporary file beside it (" +
+                std::to_string(fs::path(partial).filename().string().size()) + " characters, at most 255): choose a shorter name");
   if (fd < 0) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   std::size_t done = 0;
   while (done < text.size()) {

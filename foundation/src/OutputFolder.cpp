@@ -92,8 +92,10 @@ std::string parseMarker(const fs::path& file, Marker& m) {
 }
 
 // Every entry below `root`, relative, not following symbolic links: "dir", "link", "other" or
-// the file's fingerprint text.
-std::map<std::string, std::string> scan(const fs::path& root) {
+// the file's fingerprint text. With `listed`, a file is checksummed only if it is listed there as
+// a file of its size (otherwise "size <n>": it differs anyway), so refusing a folder that holds
+// a large file of the user's does not read that file.
+std::map<std::string, std::string> scan(const fs::path& root, const std::map<std::string, std::string>* listed = nullptr) {
   std::map<std::string, std::string> found;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(root, fs::directory_options::none, ec), end; it != end; it.increment(ec)) {
@@ -102,8 +104,12 @@ std::map<std::string, std::string> scan(const fs::path& root) {
     const std::string rel = it->path().lexically_relative(root).generic_string();
     if (fs::is_symlink(st)) found[rel] = "link";
     else if (fs::is_directory(st)) found[rel] = "dir";
-    else if (fs::is_regular_file(st)) found[rel] = fileFingerprint(it->path().string()).text();
-    else found[rel] = "other";
+    else if (fs::is_regular_file(st)) {
+      const std::string size = std::to_string(fs::file_size(it->path(), ec));
+      const auto l = listed ? listed->find(rel) : found.end();
+      const bool sizeMatches = listed && l != listed->end() && l->second.rfind(size + " ", 0) == 0;
+      found[rel] = !listed || sizeMatches ? fileFingerprint(it->path().string()).text() : "size " + size;
+    } else found[rel] = "other";
   }
   if (ec) throw Error(root.string() + ": cannot read the folder (" + ec.message() + ")");
   return found;
@@ -142,7 +148,7 @@ std::string whyNotReplaceableBy(const fs::path& dir, const std::string& tool) {
   const std::string bad = parseMarker(dir / kMarker, m);
   if (!bad.empty()) return d + ": " + bad;
   if (!tool.empty() && m.tool != tool) return d + " was written by " + printable(m.tool) + ", not by " + tool;
-  for (const auto& [rel, what] : scan(dir)) {
+  for (const auto& [rel, what] : scan(dir, &m.entries)) {
     if (rel == kMarker) continue;
     const auto listed = m.entries.find(rel);
     if (listed == m.entries.end()) return d + " holds " + printable(rel) + ", which " + printable(m.tool) + " did not write";
@@ -171,9 +177,19 @@ const char* OutputFolder::markerName() { return kMarker; }
 
 std::string whyNotReplaceable(const fs::path& dir, const std::string& tool) { return whyNotReplaceableBy(dir, tool); }
 
-OutputFolder::OutputFolder(const std::string& dir, const std::string& tool) : target_(normalised(dir)), tool_(tool) {
-  if (target_ == target_.root_path() || target_.filename() == "." || target_.filename() == "..")
-    throw Error("--output must name a folder below the root, got '" + printable(dir) + "'");
+OutputFolder::OutputFolder(const std::string& dir, const std::string& tool)
+    : target_(dir.empty() ? fs::path() : normalised(dir)), tool_(tool) {
+  if (dir.empty()) throw Error("--output is empty: it must name a folder");
+  const fs::path given = fs::path(dir).lexically_normal();
+  const std::string last = (given.has_filename() ? given : given.parent_path()).filename().string();
+  if (target_ == target_.root_path() || last == "." || last == ".." || last.empty())
+    throw Error("--output must name a folder below the root, not '" + printable(dir) + "'");
+  // Replacing the current folder or one above it would pull the ground from under the shell.
+  std::error_code cwdError;
+  const fs::path cwd = fs::current_path(cwdError);
+  const fs::path fromTarget = cwd.lexically_relative(target_);
+  if (!cwdError && !fromTarget.empty() && *fromTarget.begin() != "..")
+    throw Error("--output " + printable(dir) + " is the current folder or holds it: choose a folder beside or below it");
   std::error_code ec;
   for (fs::path p = target_.parent_path(); !fs::exists(fs::symlink_status(p, ec)) && p != p.root_path(); p = p.parent_path())
     createdParent_ = p;  // the outermost folder this run creates, removed again if it fails
@@ -218,9 +234,20 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& tool) : ta
   runId_ = newRunId();
   staging_ = target_.parent_path() / (stagingPrefix + std::to_string(::getpid()));
   if (!fs::create_directory(staging_, ec))
-    throw Error(staging_.string() + ": cannot create the staging folder (" + (ec ? ec.message() : "it exists") + ")");
+    throw Error(staging_.string() + ": cannot create the staging folder (" + (ec ? ec.message() : "it exists") + ")" +
+                (ec == std::errc::filename_too_long ? ": emusim adds up to 30 characters to the folder's name; choose a shorter one"
+                                                    : ""));
   writeFileAtomically((staging_ / kStagingMarker).string(), tool_ + " " + runId_ + "\n");
   parents.done = true;
+}
+
+std::string OutputFolder::keepResult() {
+  const fs::path kept = sibling(target_, "kept-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::rename(staging_, kept, ec);
+  committed_ = true;  // the user decides what becomes of it
+  const fs::path& where = ec ? staging_ : kept;
+  return "the new result is kept in " + where.string() + " (emusim never removes it)";
 }
 
 void OutputFolder::removeCreatedParents() {
@@ -258,29 +285,33 @@ void OutputFolder::commit() {
     if (afterStepForTesting) afterStepForTesting(s);
   };
   std::error_code ec;
-  removeAll(staging_ / kStagingMarker, "the staging marker");
   Marker m;
   m.tool = tool_;
   m.runId = runId_;
   m.entries = scan(staging_);
+  m.entries.erase(kStagingMarker);
   for (const auto& [rel, what] : m.entries)
     if (what == "link" || what == "other") throw Error(path(rel) + ": a tool wrote a link or special file into its output");
   const std::string body = markerBody(m);
   writeFileAtomically((staging_ / kMarker).string(), body + checkLine(body));
+  removeAll(staging_ / kStagingMarker, "the staging marker");  // a stop before this: both markers, still ours
   step(CommitStep::MarkerWritten);
   // DIR may have changed while the tool ran (a user saved a file into it).
   const std::string why = whyNotReplaceable(target_, tool_);
-  if (!why.empty()) {
-    committed_ = true;  // keep the result: the user decides
-    throw Error(why + "; it is left as it is, and the new result is in " + staging_.string() +
-                " (until the next run into " + target_.filename().string() + ")");
-  }
+  if (!why.empty()) throw Error(why + "; it is left as it is, and " + keepResult());
   step(CommitStep::TargetChecked);
   const fs::path old = sibling(target_, "old-" + std::to_string(::getpid()));
   const bool hadOld = fs::exists(fs::symlink_status(target_, ec));
   if (hadOld) {
     fs::rename(target_, old, ec);
     if (ec) throw Error(target_.string() + ": cannot move the earlier output aside (" + ec.message() + "); it is unchanged");
+    const std::string late = whyNotReplaceableBy(old, tool_);
+    if (!late.empty()) {
+      std::error_code back;
+      fs::rename(old, target_, back);
+      throw Error(late + " (saved while " + tool_ + " replaced it); " +
+                  (back ? "it is in " + old.string() : std::string("it is back in place")) + ", and " + keepResult());
+    }
   }
   step(CommitStep::OldMovedAside);
   fs::rename(staging_, target_, ec);

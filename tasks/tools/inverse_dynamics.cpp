@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <fstream>
 #include <iostream>
@@ -133,12 +134,16 @@ Arguments parseArguments(int argc, char** argv) {
   if (a.feet != "both" && a.feet != "right") throw UsageError{"--feet expects both or right, got '" + a.feet + "'"};
   if (a.feet == "right" && !a.loopClosures.empty()) throw UsageError{"--loop-closures needs --feet both"};
   if (!a.summary.empty() && !a.suit) throw UsageError{"--summary needs --suit (it compares suited and unsuited)"};
-  if (!a.summary.empty() && a.summary == a.output) throw UsageError{"--summary and --output name the same file"};
   if (a.suit && a.summary.empty()) {
     const std::string stem = a.output.size() > 4 && a.output.compare(a.output.size() - 4, 4, ".sto") == 0
                                  ? a.output.substr(0, a.output.size() - 4) : a.output;
     a.summary = stem + "_suit_cost.csv";
   }
+  // "r.sto" and "./r.sto" are one file, which may not exist yet.
+  const auto same = [](const std::string& x, const std::string& y) {
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(x)) == std::filesystem::weakly_canonical(std::filesystem::absolute(y));
+  };
+  if (a.suit && same(a.summary, a.output)) throw UsageError{"--summary and --output name the same file"};
   return a;
 }
 

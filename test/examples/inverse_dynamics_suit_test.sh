@@ -86,6 +86,8 @@ refused "--summary $work/mine_suit_cost.csv exists and was not written by this t
   --output "$work/mine.sto" --suit
 [[ "$(md5sum < "$work/recording.mot")" == "$sum_before" && "$(cat "$work/mine_suit_cost.csv")" == "my notes" && ! -e "$work/mine.sto" ]] ||
   { echo "a refused output changed a file"; exit 1; }
+# One file under two names ("x" and "./x") is still one file.
+bad "--summary and --output name the same file" --urdf "$urdf" --kinematics "$mot" --suit --summary "$work/./bad.sto"
 # Its own earlier output is replaced.
 "$id" --urdf "$urdf" --kinematics "$mot" --output "$work/id.sto" --suit
 # The frame limit: the 1001-frame motion against --max-frames 1000, named with the numbers.

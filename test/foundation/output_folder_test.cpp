@@ -129,6 +129,10 @@ TEST_CASE("A folder the tool did not write, or that was changed since, is refuse
     writeText(base / "file", "x");
     CHECK_THROWS_WITH(OutputFolder((base / "file").string(), "tool_a"), Catch::Contains("exists and is not a folder"));
     CHECK_THROWS_WITH(OutputFolder("/", "tool_a"), Catch::Contains("must name a folder below the root"));
+    CHECK_THROWS_WITH(OutputFolder("", "tool_a"), Catch::Contains("--output is empty"));
+    CHECK_THROWS_WITH(OutputFolder("..", "tool_a"), Catch::Contains("must name a folder below the root"));
+    CHECK_THROWS_WITH(OutputFolder("sub/..", "tool_a"), Catch::Contains("must name a folder below the root"));
+    CHECK_THROWS_WITH(OutputFolder(".", "tool_a"), Catch::Contains("must name a folder below the root"));
     CHECK(readText(base / "real" / "result.txt") == "first");
   }
   SECTION("a deleted file is no reason to refuse") {
@@ -149,6 +153,29 @@ TEST_CASE("A run that fails before its commit leaves the old output and no stagi
   } catch (const emusim::Error&) {
   }
   CHECK(readText(dir / "result.txt") == "first");
+  CHECK(leftovers(dir).empty());
+}
+
+TEST_CASE("The current folder, or one that holds it, is never an output") {
+  const fs::path base = freshFolder("cwd");
+  fs::create_directories(base / "inside" / "deeper");
+  const fs::path before = fs::current_path();
+  fs::current_path(base / "inside" / "deeper");
+  CHECK_THROWS_WITH(OutputFolder((base / "inside" / "deeper").string(), "tool_a"), Catch::Contains("is the current folder or holds it"));
+  CHECK_THROWS_WITH(OutputFolder((base / "inside").string(), "tool_a"), Catch::Contains("is the current folder or holds it"));
+  CHECK_NOTHROW(OutputFolder((base / "inside" / "deeper" / "out").string(), "tool_a"));
+  fs::current_path(before);
+}
+
+TEST_CASE("A staging folder stopped in its commit, before its marker, is still removed by the next run") {
+  const fs::path dir = freshFolder("stopped") / "out";
+  // A staging folder as a stop during the commit's scan leaves it: its files and the staging
+  // marker, no output marker.
+  const fs::path stale = dir.parent_path() / ".out.emusim-staging-99999";
+  fs::create_directories(stale);
+  writeText(stale / ".emusim-staging", "tool_a 1\n");
+  writeText(stale / "result.txt", "half");
+  writeResult(dir, "first");
   CHECK(leftovers(dir).empty());
 }
 
@@ -179,21 +206,28 @@ TEST_CASE("A failed move-in puts the old output back") {
 }
 
 TEST_CASE("A file saved into the output while the tool ran stops the commit, and the new result is kept") {
-  const fs::path dir = freshFolder("late") / "out";
-  writeResult(dir, "first");
-  fs::path staging;
-  {
-    OutputFolder out(dir.string(), "tool_a");
-    emusim::writeFileAtomically(out.path("result.txt"), "second");
-    out.afterStepForTesting = [&](Step s) {
-      if (s == Step::MarkerWritten) writeText(dir / "NOTES.md", "saved meanwhile");
-    };
-    staging = out.stagingFolder();
-    CHECK_THROWS_WITH(out.commit(), Catch::Contains("holds NOTES.md") && Catch::Contains("the new result is in " + staging.string()));
+  // Saved before the final check (MarkerWritten), or between that check and the move aside
+  // (TargetChecked: found once the old folder is aside, which is then moved back).
+  for (Step when : {Step::MarkerWritten, Step::TargetChecked}) {
+    const fs::path dir = freshFolder("late" + std::to_string(static_cast<int>(when))) / "out";
+    writeResult(dir, "first");
+    {
+      OutputFolder out(dir.string(), "tool_a");
+      emusim::writeFileAtomically(out.path("result.txt"), "second");
+      out.afterStepForTesting = [&](Step s) {
+        if (s == when) writeText(dir / "NOTES.md", "saved meanwhile");
+      };
+      CHECK_THROWS_WITH(out.commit(), Catch::Contains("holds NOTES.md") && Catch::Contains("the new result is kept in") &&
+                                          Catch::Contains("emusim never removes it"));
+    }
+    CHECK(readText(dir / "NOTES.md") == "saved meanwhile");
+    CHECK(readText(dir / "result.txt") == "first");
+    const fs::path kept = dir.parent_path() / (".out.emusim-kept-" + std::to_string(::getpid()));
+    CHECK(readText(kept / "result.txt") == "second");
+    // The next run is refused (NOTES.md) and leaves the kept result alone.
+    CHECK_THROWS_WITH(OutputFolder(dir.string(), "tool_a"), Catch::Contains("holds NOTES.md"));
+    CHECK(readText(kept / "result.txt") == "second");
   }
-  CHECK(readText(dir / "NOTES.md") == "saved meanwhile");
-  CHECK(readText(dir / "result.txt") == "first");
-  CHECK(readText(staging / "result.txt") == "second");
 }
 
 TEST_CASE("A run killed between any two steps of its commit loses nothing, and the next run tidies up") {

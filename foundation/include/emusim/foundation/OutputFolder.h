@@ -16,7 +16,8 @@
 // - The result is built in a staging folder beside DIR (.<name>.emusim-staging-<pid>), which the
 //   marker is written into last. commit() moves an old DIR aside (.<name>.emusim-old-<pid>),
 //   moves the staging folder in and only then removes the old one; if the move in fails, the old
-//   DIR is put back. A folder that is not committed (an error, an exception) is removed.
+//   DIR is put back. A folder that is not committed (an error, an exception) is removed; one
+//   stopped by a signal is removed by the next run into DIR.
 // - A lock beside DIR (.<name>.emusim-lock, FolderLock.h) keeps a second process out of DIR from
 //   the constructor to the destructor. Under that lock, what a killed run left is tidied first:
 //   staging folders are removed, an old DIR moved aside is put back if DIR is missing (the kill
@@ -55,7 +56,8 @@ public:
 
   // Writes the marker and moves the result into place (see the rules above). Throws
   // emusim::Error if DIR changed so that it may no longer be replaced (the new result is then
-  // kept in the staging folder, named in the message) or a move fails (the old DIR put back).
+  // kept in .<name>.emusim-kept-<pid>, named in the message, and never removed by emusim) or a
+  // move fails (the old DIR put back).
   void commit();
 
   // Tests only: called after each step of commit(); it may throw or end the process.
@@ -66,6 +68,7 @@ public:
 
 private:
   void removeCreatedParents();  // the folders above DIR this run created (when it fails), if empty
+  std::string keepResult();     // moves the staging folder to .<name>.emusim-kept-<pid>; says so
 
   std::filesystem::path target_, staging_, createdParent_;
   std::string tool_, runId_;
