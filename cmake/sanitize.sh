@@ -29,7 +29,7 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
   build=${EMUSIM_ASAN_BUILD_DIR:-$root/build-asan}
   start=$SECONDS
   # -O1: the sanitizers' usual level; -g1 for symbolized reports.
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}" \
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}" -DEMUSIM_TEST_TIME_SCALE=10 \
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers"
   cmake --build "$build" -j"$jobs"

@@ -5,21 +5,20 @@ include(Catch)
 add_library(emusim_catch_main STATIC catch_main.cpp)
 target_link_libraries(emusim_catch_main PUBLIC Catch2::Catch2)
 
-# emusim_add_test(<name> SOURCES ... DEPENDS ...): one Catch2 executable, every case a CTest.
-# TIMEOUT seconds (optional) is set on every case of the executable.
+include(${CMAKE_CURRENT_SOURCE_DIR}/TimeLimits.cmake)
+
+# emusim_add_test(<name> SOURCES ... DEPENDS ...): one Catch2 executable, every case a CTest,
+# each with the executable's time limit from TimeLimits.cmake.
 function(emusim_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE emusim_catch_main ${ARG_DEPENDS})
   target_compile_definitions(${name} PRIVATE
     EMUSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
     EMUSIM_MODELS_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/models")
   emusim_set_warnings(${name})
-  if(ARG_TIMEOUT)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${ARG_TIMEOUT})
-  else()
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
-  endif()
+  emusim_time_limit(${name} limit)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${limit})
 endfunction()
 
 add_subdirectory(foundation)

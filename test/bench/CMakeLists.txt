@@ -19,3 +19,5 @@ if(TARGET emusim::humanmodel)
   emusim_set_warnings(generate_kinematics)
 endif()
 add_subdirectory(dart_inverse_dynamics)
+
+emusim_time_limits_here()

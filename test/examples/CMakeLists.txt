@@ -12,7 +12,7 @@ if(TARGET spartan_payload)
   add_test(NAME examples.spartan_payload_sensitivity
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spartan_sensitivity_test.sh
             $<TARGET_FILE:spartan_payload> ${CMAKE_CURRENT_BINARY_DIR}/spartan_sensitivity)
-  set_tests_properties(examples.spartan_payload_sensitivity PROPERTIES LABELS long TIMEOUT 600)
+  set_tests_properties(examples.spartan_payload_sensitivity PROPERTIES LABELS long)
 endif()
 # The plotting script on a small synthetic fixture (copied: the script writes DIR/figures).
 add_test(NAME examples.plot_spartan_payload_fixture
@@ -27,14 +27,13 @@ if(TARGET emusim_task)
   add_test(NAME examples.emusim_task_files
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emusim_task_test.sh $<TARGET_FILE:emusim_task>
             ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task)
-  set_tests_properties(examples.emusim_task_files PROPERTIES TIMEOUT 600)
   # The shipped handwheel with its 40 s settle and replay: about 80 s, labelled long (the
   # sanitizer lane leaves it out; its code paths run there in tasks_tests' 1 s handwheel and in
   # the knob-direction runs of the test above).
   add_test(NAME examples.emusim_task_handwheel
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emusim_task_test.sh $<TARGET_FILE:emusim_task>
             ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/emusim_task_handwheel handwheel)
-  set_tests_properties(examples.emusim_task_handwheel PROPERTIES LABELS long TIMEOUT 600)
+  set_tests_properties(examples.emusim_task_handwheel PROPERTIES LABELS long)
 endif()
 
 # The Spartan study on the task framework gives the numbers it gave before the framework
@@ -61,3 +60,5 @@ if(TARGET identify_suit_joint AND TARGET inverse_dynamics)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suit_cost_worked_example_test.sh $<TARGET_FILE:identify_suit_joint>
             $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/suit_cost_worked_example)
 endif()
+
+emusim_time_limits_here()

@@ -36,3 +36,9 @@ emusim_add_test(foundation_tests SOURCES model_files_test.cpp output_folder_test
 add_test(NAME foundation.readme_snippets_match_their_files
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}/README.md
     ${PROJECT_SOURCE_DIR}/test/consumer/snippets)
+
+# Every test has a time limit (test/TimeLimits.cmake), Catch2 cases included.
+add_test(NAME foundation.every_test_has_a_time_limit
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_time_limits.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR})
+
+emusim_time_limits_here()

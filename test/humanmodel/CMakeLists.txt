@@ -76,3 +76,5 @@ if(EMUSIM_PYTHON3)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated -DCHECK_URDF=${EMUSIM_CHECK_URDF}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generator.cmake)
 endif()
+
+emusim_time_limits_here()

@@ -4,4 +4,6 @@ add_test(NAME sweep.slurm_engine_equals_local_and_resumes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh $<TARGET_FILE:emusim_sweep_tool>
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
 # One cluster at a time (fixed ports), and long enough for the array waits.
-set_tests_properties(sweep.slurm_engine_equals_local_and_resumes PROPERTIES LABELS slurm RUN_SERIAL ON TIMEOUT 600)
+set_tests_properties(sweep.slurm_engine_equals_local_and_resumes PROPERTIES LABELS slurm RUN_SERIAL ON)
+
+emusim_time_limits_here()

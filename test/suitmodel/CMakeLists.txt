@@ -28,3 +28,5 @@ add_test(NAME suitmodel.identify_suit_joint_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identify_suit_joint_cli_test.sh
           $<TARGET_FILE:identify_suit_joint> $<TARGET_FILE:make_synthetic_dynamometer> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/identify_suit_joint_cli)
+
+emusim_time_limits_here()

@@ -1,12 +1,11 @@
 # emusim::sweep: sweep-file expansion and rejection (Catch2), the reach agreement of the workspace
 # map's grid, and the tool end to end (shell: engines, resume after a kill, failed runs, hooks).
-emusim_add_test(sweep_tests SOURCES sweep_plan_test.cpp sweep_reach_test.cpp DEPENDS emusim::sweep TIMEOUT 600)
+emusim_add_test(sweep_tests SOURCES sweep_plan_test.cpp sweep_reach_test.cpp DEPENDS emusim::sweep)
 emusim_add_test(sweep_slurm_script_tests SOURCES slurm_script_test.cpp DEPENDS emusim::sweep)
 
 add_test(NAME sweep.local_engine_resume_failures_hooks
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_engine_test.sh $<TARGET_FILE:emusim_sweep_tool>
           $<TARGET_FILE:emusim_task> ${CMAKE_CURRENT_BINARY_DIR}/engine)
-set_tests_properties(sweep.local_engine_resume_failures_hooks PROPERTIES TIMEOUT 900)
 add_test(NAME sweep.bad_sweep_files_rejected_nothing_written
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_sweep_files_test.sh $<TARGET_FILE:emusim_sweep_tool>
           ${CMAKE_CURRENT_BINARY_DIR}/bad)
@@ -16,8 +15,10 @@ add_test(NAME sweep.bad_sweep_files_rejected_nothing_written
 add_test(NAME sweep.shipped_workspace_map_and_sensitivity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_sweeps_test.sh $<TARGET_FILE:emusim_sweep_tool>
           ${PROJECT_SOURCE_DIR}/sweep/tools/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/shipped)
-set_tests_properties(sweep.shipped_workspace_map_and_sensitivity PROPERTIES LABELS long TIMEOUT 1800)
+set_tests_properties(sweep.shipped_workspace_map_and_sensitivity PROPERTIES LABELS long)
 
 # Throughput with 2 jobs vs 1 and the sweep's overhead per run are measured by
 # test/sweep/measure_sweep.sh (README, Sweeps), not under CTest: timings on shared cores are
 # not a test.
+
+emusim_time_limits_here()

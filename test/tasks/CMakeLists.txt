@@ -7,4 +7,6 @@ emusim_add_test(tasks_tests SOURCES astronaut_test.cpp payload_task_test.cpp joi
 add_test(NAME tasks.settle_rule_of_the_shipped_tasks
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/settle_rule_test.sh $<TARGET_FILE:emusim_task> ${PROJECT_SOURCE_DIR}/models
           ${CMAKE_CURRENT_BINARY_DIR}/settle_rule)
-set_tests_properties(tasks.settle_rule_of_the_shipped_tasks PROPERTIES LABELS long TIMEOUT 900)
+set_tests_properties(tasks.settle_rule_of_the_shipped_tasks PROPERTIES LABELS long)
+
+emusim_time_limits_here()

@@ -1,0 +1,99 @@
+# Every test's time limit (issue 25): a diverging simulation or a runaway loop fails in about a
+# minute instead of hanging the suite. One table, one line per test (a Catch2 executable stands
+# for each of its cases):  "name|measured_s|limit_s".
+#
+# measured_s: the test's wall time in the suite (ctest -j2, the slowest case for a Catch2
+#   executable), on the 2-core machine of 2026-12-23 with other builds running beside it: so
+#   these are times under load, not best cases.
+# limit_s: four times the measured time, rounded up, and at least 30 s (process start-up, the
+#   Python figures' matplotlib import and the machine's noise take seconds on their own).
+# EMUSIM_TEST_TIME_SCALE multiplies every limit: the sanitizer lane (cmake/sanitize.sh) sets 10,
+#   ASan and UBSan making the simulations 5 to 10 times slower (the handwheel example: 72 s, and
+#   over 600 s under them).
+# A test that has no line here is a configure error (emusim_time_limits_here), so no test can be
+# added without a limit.
+set(EMUSIM_TEST_TIME_SCALE 1 CACHE STRING "Factor on every test's time limit (10 in the sanitizer lane)")
+
+set(EMUSIM_TIME_LIMITS
+  # Catch2 executables (per case)
+  "foundation_tests|0.1|30"
+  "suitmodel_tests|0.4|30"
+  "suitjoint_tests|3.1|30"
+  "humanmodel_test|0.5|30"
+  "tasks_tests|18.6|90"
+  "sweep_tests|4.5|30"
+  "sweep_slurm_script_tests|0.1|30"
+  "hardening_tests|0.4|30"
+  "input_messages_tests|0.1|30"
+  # foundation
+  "foundation.simbody_code_built_as_Release_runs|0.1|30"
+  "foundation.simbody_code_built_as_Debug_runs|0.1|30"
+  "foundation.simbody_code_built_as_RelWithDebInfo_runs|0.1|30"
+  "foundation.install_tree_consumer_builds_and_runs|19.8|120"
+  "foundation.readme_snippets_match_their_files|0.2|30"
+  "foundation.every_test_has_a_time_limit|0.3|30"
+  # suitmodel
+  "suitmodel.hysteresis_trace_cli|0.8|30"
+  "suitmodel.identify_suit_joint_cli|5.3|30"
+  # humanmodel
+  "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees|0.1|30"
+  "humanmodel: inverse_dynamics tool runs the suited astronaut|0.1|30"
+  "humanmodel: inverse_dynamics tool rejects a kinematics file without a coordinate|0.1|30"
+  "humanmodel: inverse_dynamics tool rejects a bad URDF|0.1|30"
+  "humanmodel: inverse_dynamics tool rejects a malformed --gravity|0.1|30"
+  "humanmodel: inverse-dynamics benchmark runs|0.3|30"
+  "humanmodel: generator reproduces the committed model files and check_urdf accepts them|0.5|30"
+  # tasks
+  "tasks.settle_rule_of_the_shipped_tasks|147|600"
+  # examples
+  "examples.elbow_hysteresis_test|3.3|30"
+  "examples.spartan_payload|24|120"
+  "examples.spartan_payload_sensitivity|58|240"
+  "examples.plot_spartan_payload_fixture|1.2|30"
+  "examples.plot_spartan_payload_fixture_missing_column|0.1|30"
+  "examples.emusim_task_files|56|240"
+  "examples.emusim_task_handwheel|103|420"
+  "examples.spartan_payload_same_numbers_as_before_the_framework|2.2|30"
+  "examples.inverse_dynamics_suit_cost_of_a_task_motion|5.0|30"
+  "examples.suit_cost_worked_example|1.5|30"
+  # sweep
+  "sweep.local_engine_resume_failures_hooks|9.4|60"
+  "sweep.bad_sweep_files_rejected_nothing_written|0.7|30"
+  "sweep.shipped_workspace_map_and_sensitivity|129|600"
+  "sweep.slurm_engine_equals_local_and_resumes|135|600"
+  # fuzz replays and the benchmark smoke run
+  "fuzz.csv_table: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.major_loop: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.reversal_curves: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.storage: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.suit_definition: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.urdf: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.dynamometer: seeds and regression inputs replay cleanly|0.1|30"
+  "fuzz.task_file: seeds and regression inputs replay cleanly|0.1|30"
+  "bench.preisach_benchmark_runs|0.1|30"
+)
+
+# The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.
+function(emusim_time_limit name out)
+  foreach(entry IN LISTS EMUSIM_TIME_LIMITS)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 entryName)
+    if(entryName STREQUAL name)
+      list(GET parts 2 limit)
+      math(EXPR scaled "${limit} * ${EMUSIM_TEST_TIME_SCALE}")
+      set(${out} ${scaled} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "test '${name}' has no time limit: add a line to test/TimeLimits.cmake "
+                      "(its measured time and four times it, at least 30 s)")
+endfunction()
+
+# Sets the limit of every test added in the calling directory (call it at the directory's end).
+function(emusim_time_limits_here)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    emusim_time_limit("${t}" limit)
+    set_tests_properties("${t}" PROPERTIES TIMEOUT ${limit})
+  endforeach()
+endfunction()
