@@ -7,10 +7,12 @@
 #include "emusim/tasks/TaskCondition.h"
 #include "emusim/tasks/TaskDefinition.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -18,6 +20,7 @@ namespace emusim {
 namespace {
 
 constexpr std::size_t kMaxValues = 100000;
+constexpr double kStepTolerance = 1e-9;  // relative: a range's step count may differ from a whole number by this
 
 double parseNumber(const std::string& text) {
   const char* begin = text.c_str();
@@ -46,9 +49,15 @@ std::vector<double> parseRange(const std::string& text) {
   if (abc.size() != 3 || text.back() == ':') throw Error("range '" + printable(text) + "' is not START:STEP:STOP");
   const double span = abc[2] - abc[0], steps = abc[1] != 0 ? span / abc[1] : -1;
   if (span == 0) return {abc[0]};
+  // The span must be a whole number >= 1 of steps, to within kStepTolerance of that number (a
+  // step larger than the span gave [STOP] alone, silently dropping START).
   const double whole = std::round(steps);
-  if (!(steps > 0) || std::abs(steps - whole) > 1e-9 * std::max(1.0, whole) || whole >= kMaxValues)
-    throw Error("range '" + printable(text) + "': (STOP - START) / STEP must be a whole number >= 0 and below 100000");
+  if (!(steps > 0) || whole < 1 || std::abs(steps - whole) > kStepTolerance * whole || whole >= kMaxValues) {
+    char b[200];
+    std::snprintf(b, sizeof b, ": the span %.12g is %.12g steps of %.12g; (STOP - START) / STEP must be a whole number >= 1 "
+                  "(to 1e-9 relative) and below 100000", span, steps, abc[1]);
+    throw Error("range '" + printable(text) + "'" + b);
+  }
   std::vector<double> v;
   for (std::size_t k = 0; k <= static_cast<std::size_t>(whole); ++k) v.push_back(rangeValue(abc[0], abc[1], k));
   v.back() = abc[2];
@@ -82,6 +91,18 @@ void checkRange(const Row& r, const SweepParameter& p, const std::vector<double>
     }
 }
 
+// A value given twice in a grid row would run the same runs twice.
+void checkDistinct(const Row& r, const std::vector<double>& values) {
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] == sorted[i - 1]) {
+      char b[120];
+      std::snprintf(b, sizeof b, ": value %.12g is given more than once (the same runs would run twice)", sorted[i]);
+      throw Error(r.at + b);
+    }
+}
+
 void addVaried(SweepDefinition& d, const Row& r) {
   const std::size_t colon = r.name.find(':');
   const std::string kind = r.name.substr(0, colon), name = r.name.substr(colon + 1);
@@ -105,6 +126,7 @@ void addVaried(SweepDefinition& d, const Row& r) {
   }
   requireUnit(r, p->unit);
   checkRange(r, *p, axis.values);
+  if (kind == "grid") checkDistinct(r, axis.values);
   (kind == "grid" ? d.grid : d.lists).push_back(axis);
 }
 
@@ -157,6 +179,23 @@ void checkWhole(const SweepDefinition& d) {
     if (a.values.size() != d.lists[0].values.size())
       throw Error(d.file + ":" + std::to_string(a.line) + ": list '" + a.parameter + "' has " + std::to_string(a.values.size()) +
                   " values, the first list " + std::to_string(d.lists[0].values.size()));
+  // Two equal list points (the k-th values of every list row) would be the same runs twice.
+  if (d.lists.empty()) return;
+  std::map<std::vector<double>, std::size_t> points;
+  for (std::size_t k = 0; k < d.lists[0].values.size(); ++k) {
+    std::vector<double> point;
+    for (const SweepAxis& a : d.lists) point.push_back(a.values[k]);
+    const auto [at, fresh] = points.emplace(point, k);
+    if (fresh) continue;
+    std::string values;
+    for (std::size_t i = 0; i < point.size(); ++i) {
+      char b[80];
+      std::snprintf(b, sizeof b, "%s%s %.12g", i ? ", " : "", d.lists[i].parameter.c_str(), point[i]);
+      values += b;
+    }
+    throw Error(d.file + ":" + std::to_string(d.lists[0].line) + ": list points " + std::to_string(at->second + 1) + " and " +
+                std::to_string(k + 1) + " are the same (" + values + "): the same runs would run twice");
+  }
 }
 
 }  // namespace

@@ -52,6 +52,12 @@ TEST_CASE("a range includes its stop and gives clean decimal values") {
   CHECK(emusim::parseSweepValues("3:-1:1") == std::vector<double>{3, 2, 1});
   CHECK_THROWS_WITH(emusim::parseSweepValues("0:0.3:1"), Catch::Contains("whole number"));
   CHECK_THROWS_WITH(emusim::parseSweepValues("1:1:0"), Catch::Contains("whole number"));
+  // A step far larger than the span gave [STOP] alone (landed main: [1200] and [1]).
+  CHECK_THROWS_WITH(emusim::parseSweepValues("1000:1e12:1200"), Catch::Contains("the span 200 is 2e-10 steps of 1e+12"));
+  CHECK_THROWS_WITH(emusim::parseSweepValues("0:1e308:1"), Catch::Contains("the span 1 is 1e-308 steps of 1e+308"));
+  // Within 1e-9 relative of a whole number is whole; beyond it is not.
+  CHECK(emusim::parseSweepValues("0:0.1:0.30000000001").size() == 4);
+  CHECK_THROWS_WITH(emusim::parseSweepValues("0:1:1000.000002"), Catch::Contains("whole number >= 1 (to 1e-9 relative)"));
   CHECK_THROWS_WITH(emusim::parseSweepValues(""), Catch::Contains("empty grid"));
 }
 

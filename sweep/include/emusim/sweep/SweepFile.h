@@ -18,7 +18,9 @@
 //                                    order) NAME at (1 - X/100) and (1 + X/100) times its base
 //                                    value, everything else at base. Not mixed with grid/list.
 // VALUES: numbers separated by spaces ("0.1 0.2 0.5") or a range START:STEP:STOP (STOP
-// included; (STOP-START)/STEP a whole number >= 0). UNIT is the parameter's (SweepParameter.h).
+// included; (STOP-START)/STEP a whole number >= 1 to 1e-9 relative, or START = STOP). A grid row
+// gives each value once; no two list points (the k-th values of the list rows) are equal.
+// UNIT is the parameter's (SweepParameter.h).
 // Every value must lie in its parameter's physical range; a parameter is varied by one row only.
 #include <string>
 #include <vector>
@@ -44,8 +46,8 @@ struct SweepDefinition {
 
 // Reads and checks a sweep file and its base task file. Throws emusim::Error naming the file,
 // line and value: unknown item or parameter, wrong or missing unit, empty source, empty grid,
-// bad range, value outside the physical range, repeated row, lists of unequal lengths, grid and
-// perturb rows mixed, no varied row.
+// bad range, value outside the physical range, repeated row or value, equal list points, lists
+// of unequal lengths, grid and perturb rows mixed, no varied row.
 SweepDefinition readSweepFile(const std::string& path);
 
 // The values of a VALUES field (see above); throws emusim::Error (message without location).
