@@ -4,8 +4,10 @@
 # on top of emusim::tasks.
 emusim_add_library(sweep
   SOURCES
+    src/RunFolderCheck.cpp
     src/SweepCollect.cpp
     src/SweepFile.cpp
+    src/SweepLock.cpp
     src/SweepManifest.cpp
     src/SweepParameter.cpp
     src/SweepPlan.cpp

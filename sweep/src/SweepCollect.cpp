@@ -4,6 +4,7 @@
 #include "emusim/foundation/CsvTable.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
+#include "emusim/sweep/RunFolderCheck.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepRunFolder.h"
 #include "emusim/tasks/SensitivityStudy.h"
@@ -25,30 +26,23 @@ std::vector<std::string> rowOf(const CsvTable& t, std::size_t r, std::vector<std
   return prefix;
 }
 
-// Appends one run's rows; returns its status ("ok", "failed", "missing").
-std::string addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const fs::path& folder) {
+// Appends one run's rows, read through the run folder check; returns the check.
+RunFolderCheck addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const std::string& dir) {
   const std::vector<std::string> prefix = m.prefix(run);
-  std::string marker;
-  try {
-    marker = readWholeFile((folder / "DONE").string());
-  } catch (const Error&) {
-  }
-  // A run of another emusim version (another summary header) counts as missing: resume redoes it.
-  const std::string status = !runSummaryCurrent(folder.string())    ? "missing"
-                             : marker.rfind("ok\n", 0) == 0       ? "ok"
-                             : marker.rfind("failed", 0) == 0      ? "failed"
-                                                                   : "missing";
-  if (status == "missing") {
+  const fs::path folder = fs::path(dir) / "runs" / run.id;
+  const RunFolderCheck check = verifyRunFolder(dir, m, run);
+  if (check.state == RunFolderCheck::State::Missing || check.state == RunFolderCheck::State::Damaged) {
+    const bool isDamaged = check.state == RunFolderCheck::State::Damaged;
     for (const std::string& c : m.conditions) {
       std::vector<std::string> row = prefix;
-      row.insert(row.end(), {c, "missing", "", "", "", "", "", "", "", "", "", "", ""});
+      row.insert(row.end(), {c, check.name(), isDamaged ? check.reason : "", "", "", "", "", "", "", "", "", "", ""});
       t.sweep += csvRow(row);
     }
-    return status;
+    return check;
   }
   const CsvTable summary = CsvTable::readFile((folder / "summary.csv").string());
   for (std::size_t r = 0; r < summary.rowCount(); ++r) t.sweep += csvRow(rowOf(summary, r, prefix));
-  if (status != "ok" || !fs::exists(folder / "headline.csv")) return status;
+  if (check.state != RunFolderCheck::State::Ok || !check.has("headline.csv")) return check;
   SensitivityRun s;
   s.variant.group = run.group;
   s.variant.change = run.change;
@@ -57,9 +51,9 @@ std::string addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const
     t.headline += csvRow(rowOf(headline, r, prefix));
     s.headline.emplace_back(headline.text(r, 0), headline.value(r, 1));
   }
-  if (!fs::exists(folder / "findings.csv")) {
+  if (!check.has("findings.csv")) {
     t.sensitivity.runs.push_back(std::move(s));
-    return status;
+    return check;
   }
   const CsvTable findings = CsvTable::readFile((folder / "findings.csv").string());
   for (std::size_t r = 0; r < findings.rowCount(); ++r) {
@@ -73,7 +67,7 @@ std::string addRun(Tables& t, const SweepManifest& m, const SweepRun& run, const
     s.findings.push_back(f);
   }
   t.sensitivity.runs.push_back(std::move(s));
-  return status;
+  return check;
 }
 
 // findings_robustness.csv and a markdown table of it.
@@ -91,6 +85,14 @@ void writeRobustness(const std::string& dir, const SensitivitySummary& s) {
   writeFileAtomically(dir + "/findings_robustness.md", md);
   writeFileAtomically(dir + "/sensitivity.csv", sensitivityCsv(s));
   writeFileAtomically(dir + "/sensitivity_findings.csv", sensitivityFindingsCsv(s));
+}
+
+void removeRobustness(const std::string& dir) {
+  for (const char* name : {"findings_robustness.csv", "findings_robustness.md", "sensitivity.csv", "sensitivity_findings.csv"}) {
+    std::error_code ec;
+    fs::remove(dir + "/" + name, ec);
+    if (ec) throw Error(dir + "/" + name + ": cannot remove the earlier collect's table (" + ec.message() + ")");
+  }
 }
 
 }  // namespace
@@ -113,18 +115,23 @@ SweepCollectStats collectSweep(const std::string& dir) {
   SweepCollectStats stats;
   bool baselineOk = false;
   for (const SweepRun& run : m.runs) {
-    const std::string status = addRun(t, m, run, fs::path(dir) / "runs" / run.id);
+    const RunFolderCheck check = addRun(t, m, run, dir);
+    using S = RunFolderCheck::State;
     ++stats.runs;
-    stats.ok += status == "ok";
-    stats.failed += status == "failed";
-    stats.missing += status == "missing";
-    if (&run == &m.runs.front()) baselineOk = status == "ok" && !t.sensitivity.runs.empty();
+    stats.ok += check.state == S::Ok;
+    stats.failed += check.state == S::Failed;
+    stats.missing += check.state == S::Missing;
+    stats.damaged += check.state == S::Damaged;
+    if (check.state == S::Missing || check.state == S::Damaged) stats.notCollected.push_back({run.id, check.name(), check.reason});
+    if (&run == &m.runs.front()) baselineOk = check.state == S::Ok && !t.sensitivity.runs.empty();
   }
   writeFileAtomically(dir + "/sweep.csv", t.sweep);
   writeFileAtomically(dir + "/headline.csv", t.headline);
   writeFileAtomically(dir + "/findings.csv", t.findings);
-  // Robustness is a statement over every variant: only when every run is ok.
+  // Robustness is a statement over every variant: only when every run is ok (passes the run
+  // folder check); otherwise an earlier collect's tables are removed, not left to be trusted.
   if (m.oneAtATime && baselineOk && stats.ok == stats.runs) writeRobustness(dir, t.sensitivity);
+  else if (m.oneAtATime) removeRobustness(dir);
   return stats;
 }
 

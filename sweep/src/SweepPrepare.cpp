@@ -2,10 +2,12 @@
 #include "emusim/foundation/CsvTable.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
+#include "emusim/sweep/SweepLock.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepParameter.h"
 #include "emusim/sweep/SweepRunFolder.h"
 #include "emusim/tasks/TaskDefinition.h"
+#include "emusim/tasks/TaskOptions.h"
 
 #include <unistd.h>
 
@@ -78,7 +80,12 @@ void writeAll(const fs::path& tmp, const SweepDefinition& d, const SweepManifest
     const std::string path = (tmp / "tasks" / (r.id + ".csv")).string();
     writeFileAtomically(path, runTaskText(base, d.taskFile, m, r));
     try {
-      loadTaskFile(path);
+      // What the run would check at its start, checked now: the task file, and the recording
+      // interval against the run's duration (a swept path_duration changes it).
+      const TaskDefinition def = loadTaskFile(path);
+      TaskOptions options;
+      options.recordInterval_s = m.recordInterval_s;
+      options.validate(def.task->duration_s(), fs::path(d.taskFile).stem().string());  // the run's own is its id
     } catch (const Error& e) {
       throw Error(d.file + ": run " + r.id + ": " + e.what());
     }
@@ -87,6 +94,17 @@ void writeAll(const fs::path& tmp, const SweepDefinition& d, const SweepManifest
   writeFileAtomically((tmp / "base_task.csv").string(), baseText);
   writeFileAtomically((tmp / "setup.csv").string(), m.setupCsv(d.taskFile));
   writeFileAtomically((tmp / "manifest.csv").string(), m.manifestCsv());  // last: marks DIR as prepared
+}
+
+// DIR absent, or a folder holding nothing but its lock file.
+void checkFresh(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  bool empty = fs::is_directory(dir, ec);
+  if (empty)
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename() != fs::path(sweepLockFile(dir.string())).filename()) empty = false;
+  if (!empty) throw Error(dir.string() + " exists and is not a prepared sweep folder; it is left as it is: choose another --output");
 }
 
 }  // namespace
@@ -98,38 +116,49 @@ PreparedSweep prepareSweep(const std::string& sweepFile, const std::string& dirN
   const std::string sweepText = readWholeFile(sweepFile), baseText = readWholeFile(d.taskFile);
   fs::path dir = fs::path(dirName).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();
-  std::error_code ec;
-  if (fs::exists(dir / "manifest.csv", ec)) {
+  const auto checkExisting = [&]() {
     checkSame(dir, "sweep_file.csv", sweepText, "sweep file");
     checkSame(dir, "base_task.csv", baseText, "base task file");
     checkSame(dir, "manifest.csv", out.manifest.manifestCsv(), "expansion");
     out.existed = true;
+  };
+  std::error_code ec;
+  if (fs::exists(dir / "manifest.csv", ec)) {
+    out.lock = lockSweepFolder(dir.string(), FolderLock::Mode::Exclusive);
+    checkExisting();
     return out;
   }
-  if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
-    throw Error(dir.string() + " exists and is not a prepared sweep folder; it is left as it is: choose another --output");
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  checkFresh(dir);
+  // Everything is built and checked (every run's task file) before DIR is made, so an invalid
+  // sweep writes nothing.
   const fs::path tmp = dir.string() + ".tmp-" + std::to_string(::getpid());
   fs::remove_all(tmp, ec);
+  if (ec) throw Error(tmp.string() + ": cannot remove the leftover of an earlier prepare (" + ec.message() + ")");
   try {
     writeAll(tmp, d, out.manifest, sweepText, baseText);
-    fs::remove(dir, ec);  // an empty folder
-    fs::rename(tmp, dir);
+    // DIR is made, then locked, then filled: the lock file must stay the one inode every process
+    // locks, so DIR is never replaced (a folder renamed over it would hold another lock file).
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir.string() + ": cannot create the sweep folder (" + ec.message() + ")");
+    out.lock = lockSweepFolder(dir.string(), FolderLock::Mode::Exclusive);
+    if (fs::exists(dir / "manifest.csv", ec)) {  // another process prepared it meanwhile
+      fs::remove_all(tmp, ec);
+      checkExisting();
+      return out;
+    }
+    checkFresh(dir);
+    for (const char* name : {"tasks", "runs", "sweep_file.csv", "base_task.csv", "setup.csv", "manifest.csv"}) {
+      fs::rename(tmp / name, dir / name, ec);  // manifest.csv last: it marks DIR as prepared
+      if (ec) throw Error(dir.string() + ": cannot move " + name + " in from " + tmp.string() + " (" + ec.message() + ")");
+    }
+    fs::remove(tmp, ec);
+    if (ec) throw Error(tmp.string() + ": cannot remove it once emptied (" + ec.message() + ")");
   } catch (...) {
-    fs::remove_all(tmp, ec);
+    std::error_code ignore;  // the error reported is the one above
+    fs::remove_all(tmp, ignore);
     throw;
   }
   return out;
-}
-
-bool runComplete(const std::string& dir, const std::string& id) {
-  std::string marker;
-  try {
-    marker = readWholeFile(dir + "/runs/" + id + "/DONE");
-  } catch (const Error&) {
-    return false;
-  }
-  return marker.rfind("ok\n", 0) == 0 && runSummaryCurrent(dir + "/runs/" + id);
 }
 
 }  // namespace emusim

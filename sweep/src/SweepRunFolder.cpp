@@ -6,6 +6,7 @@
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
+#include "emusim/sweep/RunFolderCheck.h"
 #include "emusim/sweep/SweepParameter.h"
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/SensitivityStudy.h"
@@ -98,8 +99,12 @@ void writeInto(const fs::path& tmp, const SweepManifest& m, const SweepRun& run,
     writeFileAtomically((tmp / "headline.csv").string(), studyFiles(conditions, findings));
     if (!findings.empty()) writeFileAtomically((tmp / "findings.csv").string(), findings);
   }
-  writeFileAtomically((tmp / "DONE").string(), failure.empty() ? "ok\n" : "failed: " + oneLine(failure) + "\n");
+  // Last: the marker lists every file above with its fingerprint (RunFolderCheck.h).
+  writeFileAtomically((tmp / "DONE").string(),
+                      runMarkerText(tmp.string(), m, run, failure.empty() ? "ok" : "failed: " + oneLine(failure)));
 }
+
+std::string osError(const std::error_code& ec) { return ec.message(); }
 
 }  // namespace
 
@@ -127,17 +132,46 @@ void writeRunFolder(const std::string& dir, const SweepManifest& m, const SweepR
   const fs::path target = fs::path(dir) / "runs" / run.id;
   std::ostringstream tid;
   tid << std::this_thread::get_id();
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid()) + "-" + tid.str();
+  // Both names hold ".tmp-" so that a killed sweep's leftovers are removed by the next run of it.
+  const std::string suffix = std::to_string(::getpid()) + "-" + tid.str();
+  const fs::path tmp = target.string() + ".tmp-" + suffix, aside = target.string() + ".tmp-old-" + suffix;
   std::error_code ec;
   fs::remove_all(tmp, ec);
+  if (ec) throw Error("run folder " + target.string() + ": cannot remove the leftover " + tmp.string() + " (" + osError(ec) + ")");
   fs::create_directories(tmp, ec);
+  if (ec) throw Error("run folder " + target.string() + ": cannot create " + tmp.string() + " (" + osError(ec) + ")");
   try {
     writeInto(tmp, m, run, conditions, studyFigures);
-    fs::remove_all(target, ec);
-    fs::rename(tmp, target);
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;
+  }
+  // The old folder (failed, damaged, or a symbolic link: the link itself) is moved aside, not
+  // deleted first: if the new one cannot be put in its place, the old one goes back.
+  const bool hadOld = fs::exists(fs::symlink_status(target, ec));
+  if (hadOld) {
+    fs::rename(target, aside, ec);
+    if (ec) {
+      std::error_code ignore;  // the new folder is abandoned: the reported error is the rename's
+      fs::remove_all(tmp, ignore);
+      throw Error("run folder " + target.string() + " cannot be replaced: moving it aside failed (" + osError(ec) + ")");
+    }
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    const std::string why = osError(ec);
+    std::error_code back;
+    if (hadOld) fs::rename(aside, target, back);
+    std::error_code ignore;  // as above
+    fs::remove_all(tmp, ignore);
+    throw Error("run folder " + target.string() + " cannot be written: renaming " + tmp.string() + " into place failed (" +
+                why + (back ? "; the old folder stays at " + aside.string() + ": " + osError(back) : "; the old folder is back") + ")");
+  }
+  if (hadOld) {
+    fs::remove_all(aside, ec);
+    if (ec)
+      throw Error("run folder " + target.string() + " is written, but its old version " + aside.string() +
+                  " cannot be removed (" + osError(ec) + ")");
   }
 }
 

@@ -2,24 +2,47 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/FolderLock.h"
+#include "emusim/sweep/RunFolderCheck.h"
+#include "emusim/sweep/SweepLock.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepParameter.h"
 #include "emusim/sweep/SweepRunFolder.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace emusim {
 namespace {
 
+// A run's lock (runs/<id>.lock), held from the check that it needs doing until its folder is written.
+class RunLock {
+public:
+  explicit RunLock(int fd) : fd_(fd) {}
+  ~RunLock() { release(); }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  void release() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
+private:
+  int fd_;
+};
+
 struct PendingRun {
   std::size_t index = 0;  // into the manifest's runs
   std::vector<SweepConditionRun> conditions;
   std::size_t finished = 0;
+  std::unique_ptr<RunLock> lock;
 };
 
 // A killed sweep leaves its half-built run folders (runs/<id>.tmp-...): those of the runs about
@@ -63,10 +86,19 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
   std::vector<std::pair<std::size_t, std::size_t>> jobOf;  // job -> (pending run, condition)
   bool payload = true;
   for (std::size_t k = first; k <= last; ++k) {
-    if (runComplete(dir, m.runs[k].id)) {
+    int fd = -1;
+    if (!FolderLock::tryLock(runLockFile(dir, m.runs[k].id), FolderLock::Mode::Exclusive, fd)) {
+      ::close(fd);
+      stats.busy.push_back(m.runs[k].id);
+      continue;
+    }
+    auto lock = std::make_unique<RunLock>(fd);
+    const RunFolderCheck check = verifyRunFolder(dir, m, m.runs[k]);
+    if (check.state == RunFolderCheck::State::Ok) {
       ++stats.skipped;
       continue;
     }
+    if (check.state == RunFolderCheck::State::Damaged) stats.damaged.push_back({m.runs[k].id, check.reason});
     const TaskDefinition def = loadTaskFile(dir + "/tasks/" + m.runs[k].id + ".csv");
     payload = payload && def.type == "payload_translation";
     PendingRun p;
@@ -76,6 +108,7 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
       jobs.push_back({def.task, runOptions(m, m.runs[k], m.conditions[c])});
       jobOf.emplace_back(pending.size(), c);
     }
+    p.lock = std::move(lock);
     pending.push_back(std::move(p));
   }
   std::set<std::string> ids;
@@ -96,10 +129,16 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
       return;
     }
     for (SweepConditionRun& c : p.conditions) c.result = TaskResult();  // the results are on disk now
-    const bool ok = runComplete(dir, run.id);
+    // The folder just written must pass the check every reader applies.
+    const RunFolderCheck check = verifyRunFolder(dir, m, run);
+    p.lock->release();
+    if (check.state != RunFolderCheck::State::Ok && check.state != RunFolderCheck::State::Failed) {
+      if (writeError.empty()) writeError = "run folder " + dir + "/runs/" + run.id + " fails its check once written: " + check.reason;
+      return;
+    }
     ++stats.ran;
-    stats.failed += !ok;
-    if (onRun) onRun(run.id, ok ? "ok" : "failed");
+    stats.failed += check.state == RunFolderCheck::State::Failed;
+    if (onRun) onRun(run.id, check.name());
   };
   runTaskJobs(
       jobs, threads, false,

@@ -7,8 +7,10 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/ToolMain.h"
+#include "emusim/sweep/RunFolderCheck.h"
 #include "emusim/sweep/SlurmEngine.h"
 #include "emusim/sweep/SweepCollect.h"
+#include "emusim/sweep/SweepLock.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepRunner.h"
 
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 namespace {
@@ -36,10 +39,19 @@ const char* kUsage =
     "  --output DIR   the sweep folder; rerunning the same sweep skips complete runs and redoes the others\n"
     "  --jobs N       threads (default: all cores)\n"
     "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n"
+    "                 (a Slurm array task's success is that its runs are recorded) and skips a run\n"
+    "                 another process is doing (several --runs share one folder)\n"
     "  --runs-per-task N  slurm: runs per array task (default 1)\n"
     "  --cpus-per-task N  slurm: CPUs (and threads) per array task (default 1)\n"
     "  --no-wait          slurm: return once submitted (then: emusim_sweep --collect DIR)\n"
-    "  --max-running N    slurm: at most N array tasks at once (--array=...%N)\n";
+    "  --max-running N    slurm: at most N array tasks at once (--array=...%N)\n"
+    "exit status: 0 done, every run ok; 3 done (tables written), but some runs failed, are missing or\n"
+    "  damaged (the local engine, slurm with waiting, and --collect; each run's status is in\n"
+    "  DIR/sweep.csv); 1 an error (e.g. DIR in use by another emusim_sweep); 2 a usage error.\n"
+    "  --prepare, --runs and slurm --no-wait exit 0 when they did their part.\n";
+
+// The sweep finished but not every run is ok (distinct from 1, an error, and 2, a usage error).
+constexpr int kSomeRunsNotOk = 3;
 
 struct Arguments {
   std::string sweep, output, collect, engine = "local";
@@ -124,66 +136,88 @@ void runRange(const std::string& dir, std::size_t first, std::size_t last, int j
     std::printf("  %s %s (%zu)\n", id.c_str(), status.c_str(), ++done);
     std::fflush(stdout);
   });
-  std::printf("runs %zu-%zu: %zu skipped (complete), %zu ran, %zu of them failed; %.1f s on %d thread(s)\n", first, last,
-              s.skipped, s.ran, s.failed, s.wall_s, jobs);
+  for (const auto& [id, reason] : s.damaged) std::printf("  run %s was damaged (%s): redone\n", id.c_str(), reason.c_str());
+  for (const std::string& id : s.busy) std::printf("  run %s is being done by another process: skipped\n", id.c_str());
+  std::printf("runs %zu-%zu: %zu skipped (complete), %zu ran, %zu of them failed", first, last, s.skipped, s.ran, s.failed);
+  if (!s.busy.empty()) std::printf("; %zu skipped (in use by another process)", s.busy.size());
+  std::printf("; %.1f s on %d thread(s)\n", s.wall_s, jobs);
   std::printf("sweep's own time: %.3f s reading the manifest and task files, %.3f s writing the run folders\n", s.setup_s,
               s.folderWrite_s);
 }
 
-void collect(const std::string& dir) {
+// Collects DIR (the caller holds its lock exclusively); kSomeRunsNotOk unless every run is ok.
+int collect(const std::string& dir) {
   const auto t0 = std::chrono::steady_clock::now();
   const emusim::SweepCollectStats s = emusim::collectSweep(dir);
-  std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing) into %s/sweep.csv in %.3f s\n", s.runs, s.ok, s.failed,
-              s.missing, dir.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::size_t missingShown = 0;
+  for (const emusim::SweepRunProblem& p : s.notCollected) {
+    if (p.state == "damaged") std::printf("  run %s damaged: %s\n", p.id.c_str(), p.reason.c_str());
+    else if (++missingShown <= 10) std::printf("  run %s missing: %s\n", p.id.c_str(), p.reason.c_str());
+  }
+  if (missingShown > 10) std::printf("  ... and %zu more runs missing\n", missingShown - 10);
+  std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing, %zu damaged) into %s/sweep.csv in %.3f s\n", s.runs, s.ok,
+              s.failed, s.missing, s.damaged, dir.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (s.ok == s.runs) return 0;
+  std::fflush(stdout);
+  if (s.missing + s.damaged == 0)
+    std::fprintf(stderr, "%zu of %zu runs failed: see %s/sweep.csv\n", s.failed, s.runs, dir.c_str());
+  else
+    std::fprintf(stderr, "%zu of %zu runs are not ok (%zu failed, %zu missing, %zu damaged): see %s/sweep.csv\n",
+                 s.runs - s.ok, s.runs, s.failed, s.missing, s.damaged, dir.c_str());
+  return kSomeRunsNotOk;
 }
 
-// The Slurm engine: the runs not yet complete as one job array; Slurm schedules them.
-void runOnSlurm(const Arguments& a, const emusim::SweepManifest& manifest) {
+// The Slurm engine: the runs not yet complete as one job array; Slurm schedules them. `lock` is
+// DIR's exclusive lock from prepare. The array tasks run `--runs`, which takes DIR's lock shared:
+// this process must not hold it exclusively meanwhile, or every task would fail. So it trades it
+// for a shared one before submitting (another local sweep or collect on DIR still fails at
+// once, the array tasks share it), and takes it exclusively again to collect once they are done.
+int runOnSlurm(const Arguments& a, const emusim::SweepManifest& manifest, std::unique_ptr<emusim::FolderLock> lock) {
   std::vector<std::size_t> pending;
   for (std::size_t k = 0; k < manifest.runs.size(); ++k)
-    if (!emusim::runComplete(a.output, manifest.runs[k].id)) pending.push_back(k);
+    if (!emusim::runComplete(a.output, manifest, manifest.runs[k])) pending.push_back(k);
   const std::size_t complete = manifest.runs.size() - pending.size();
   std::printf("slurm: %zu of %zu runs to run (%zu complete, skipped)\n", pending.size(), manifest.runs.size(), complete);
-  if (pending.empty()) {
-    collect(a.output);
-    return;
-  }
+  if (pending.empty()) return collect(a.output);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   std::fflush(stdout);
+  lock.reset();
+  lock = emusim::lockSweepFolder(a.output, emusim::FolderLock::Mode::Shared);
   const emusim::SlurmSubmission s = emusim::submitSlurmSweep(a.output, pending, self, a.slurm);
   std::printf("Slurm job %s: %zu array tasks of at most %zu runs (%s)\n", s.jobId.c_str(), s.arrayTasks,
               a.slurm.runsPerTask, s.script.c_str());
   if (!a.slurm.wait) {
     std::printf("submitted; when it is done: emusim_sweep --collect %s\n", a.output.c_str());
-    return;
+    return 0;
   }
-  collect(a.output);
+  lock.reset();
+  lock = emusim::lockSweepFolder(a.output, emusim::FolderLock::Mode::Exclusive);
+  return collect(a.output);
 }
 
 int run(int argc, char** argv) {
   const Arguments a = parse(argc, argv);
   if (!a.collect.empty()) {
-    collect(a.collect);
-    return 0;
+    emusim::SweepManifest::read(a.collect);  // "not a prepared sweep folder" before any lock file
+    const auto lock = emusim::lockSweepFolder(a.collect, emusim::FolderLock::Mode::Exclusive);
+    return collect(a.collect);
   }
   if (a.haveRuns) {
+    emusim::SweepManifest::read(a.output);
+    const auto lock = emusim::lockSweepFolder(a.output, emusim::FolderLock::Mode::Shared);
     runRange(a.output, a.first, a.last, a.jobs);
     return 0;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const emusim::PreparedSweep p = emusim::prepareSweep(sweepPath(a.sweep), a.output);
+  emusim::PreparedSweep p = emusim::prepareSweep(sweepPath(a.sweep), a.output);  // holds DIR's lock
   const std::size_t n = p.manifest.runs.size();
   std::printf("sweep %s: %zu runs x %zu conditions, %s %s (%.3f s)\n", a.sweep.c_str(), n, p.manifest.conditions.size(),
               p.existed ? "resuming in" : "prepared in", a.output.c_str(),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (a.prepare) return 0;
-  if (a.engine == "slurm") {
-    runOnSlurm(a, p.manifest);
-    return 0;
-  }
+  if (a.engine == "slurm") return runOnSlurm(a, p.manifest, std::move(p.lock));
   runRange(a.output, 0, n - 1, a.jobs);
-  collect(a.output);
-  return 0;
+  return collect(a.output);
 }
 
 }  // namespace

@@ -20,3 +20,8 @@ set_tests_properties(sweep.shipped_workspace_map_and_sensitivity PROPERTIES LABE
 # Throughput with 2 jobs vs 1 and the sweep's overhead per run are measured by
 # test/sweep/measure_sweep.sh (README, Sweeps), not under CTest: timings on shared cores are
 # not a test.
+
+add_test(NAME sweep.damaged_runs_redone_and_one_process_per_folder
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_damaged_runs_test.sh $<TARGET_FILE:emusim_sweep_tool>
+          ${CMAKE_CURRENT_BINARY_DIR}/damaged)
+set_tests_properties(sweep.damaged_runs_redone_and_one_process_per_folder PROPERTIES TIMEOUT 900)

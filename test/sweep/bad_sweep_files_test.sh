@@ -38,4 +38,14 @@ bad "bad.csv:3: 'conditions' = 'rigid_suited floating'" "conditions,rigid_suited
 bad "bad.csv:3: 'colour' = 'red'.*unknown item" "colour,red,-,test"
 bad "bad.csv: nothing varies" "conditions,rigid_suited,-,test"
 bad "bad.csv:3: .grid:path_distance. = .0 0.1..*outside the physical range \[0.001, 1\]" "grid:path_distance,0 0.1,m,test"
+# A step far larger than its span gave [STOP] alone (START dropped); repeated values repeated runs.
+bad "bad.csv:3: 'grid:payload_mass' = '1000:1e12:1200': range '1000:1e12:1200': the span 200 is 2e-10 steps of 1e+12; (STOP - START) / STEP must be a whole number >= 1" "grid:payload_mass,1000:1e12:1200,kg,test"
+bad "bad.csv:3: 'grid:grasp_offset_x' = '0:1e308:1'.*the span 1 is 1e-308 steps of 1e+308" "grid:grasp_offset_x,0:1e308:1,m,test"
+bad "bad.csv:3: list points 1 and 2 are the same (grasp_offset_x 0): the same runs would run twice" "list:grasp_offset_x,0 0 0,m,test"
+bad "bad.csv:3: list points 1 and 3 are the same (payload_mass 1000, payload_size_x 2)" "list:payload_mass,1000 1200 1000,kg,test" "list:payload_size_x,2 2 2,m,test"
+bad "bad.csv:3: 'grid:payload_mass' = '1200 1000 1200': value 1200 is given more than once" "grid:payload_mass,1200 1000 1200,kg,test"
+# What a run checks at its start is checked at prepare: the recording interval against each
+# run's duration, with the run and the numbers.
+bad "bad.csv: run r0000: task spartan_payload: the recording interval 0.003 s does not divide the task's duration 10 s" "record_interval,0.003,s,test" "grid:payload_mass,1200,kg,test"
+bad "bad.csv: run r0001: task spartan_payload: the recording interval 0.01 s does not divide the task's duration 2.005 s" "grid:path_duration,2 2.005,s,test"
 echo "bad sweep files: all rejected, nothing written"

@@ -7,8 +7,13 @@ set -euo pipefail
 sweep=$1 plot=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 start=$(date +%s.%N)
-"$sweep" --sweep spartan_workspace_map --output "$work/map" > "$work/map.log"
+# The rigid conditions cannot reach every grasp of the map (by design: the map shows where they
+# fail): the sweep completes and exits 3, the count of failed runs on stderr.
+status=0
+"$sweep" --sweep spartan_workspace_map --output "$work/map" > "$work/map.log" 2> "$work/map.err" || status=$?
 end=$(date +%s.%N)
+[ "$status" = 3 ] || { echo "workspace map exited $status, expected 3: $(cat "$work/map.err")"; exit 1; }
+grep -q "^[1-9][0-9]* of 49 runs failed: see $work/map/sweep.csv$" "$work/map.err"
 echo "workspace map: $(echo "$end - $start" | bc) s wall on $(nproc) cores"
 test "$(awk -F, 'NR > 2' "$work/map/manifest.csv" | wc -l)" = 49
 /usr/bin/python3 "$plot" "$work/map"

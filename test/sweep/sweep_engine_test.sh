@@ -7,7 +7,9 @@
 #     runs only the others, and ends with the uninterrupted sweep's sweep.csv;
 #  4. the cluster hooks: --prepare runs nothing, --runs A-B runs only those, --collect marks the
 #     rest missing;
-#  5. a changed sweep file in an existing folder is an error.
+#  5. a changed sweep file in an existing folder is an error;
+#  6. the exit status: 3 when the sweep completed with failed runs (the unreachable grasps), with
+#     the count on stderr; --runs exits 0 with failed runs; --collect 3 with missing ones.
 # Usage: sweep_engine_test.sh EMUSIM_SWEEP EMUSIM_TASK WORK_DIR
 set -euo pipefail
 sweep=$1 task=$2 work=$3
@@ -21,12 +23,23 @@ grid:payload_mass,1000 1200,kg,test
 grid:path_duration,2,s,test: a short path keeps the test quick
 CSV
 
-"$sweep" --sweep "$work/small.csv" --output "$work/j2" --jobs 2 > "$work/j2.log"
-"$sweep" --sweep "$work/small.csv" --output "$work/j1" --jobs 1 > "$work/j1.log"
+# expect STATUS LOG COMMAND...: stdout and stderr into LOG, the exit status required.
+expect() {
+  local want=$1 log=$2 got=0
+  shift 2
+  "$@" > "$log" 2>&1 || got=$?
+  [ "$got" = "$want" ] || { echo "FAIL: $* exited $got, expected $want: $(tail -3 "$log")"; exit 1; }
+}
+folders() { find "$1/runs" -mindepth 1 -maxdepth 1 -type d | wc -l; }  # not the runs' lock files
+
+# 6. two runs fail by design: the sweep completes, exit 3, the count on stderr
+expect 3 "$work/j2.log" "$sweep" --sweep "$work/small.csv" --output "$work/j2" --jobs 2
+expect 3 "$work/j1.log" "$sweep" --sweep "$work/small.csv" --output "$work/j1" --jobs 1
+grep -q "^2 of 6 runs failed: see $work/j2/sweep.csv$" "$work/j2.log"
 cmp "$work/j1/sweep.csv" "$work/j2/sweep.csv"
 cmp "$work/j1/headline.csv" "$work/j2/headline.csv"
 grep -q "0 skipped (complete), 6 ran, 2 of them failed" "$work/j2.log"
-test "$(ls "$work/j2/runs" | wc -l)" = 6
+test "$(folders "$work/j2")" = 6
 
 # 1. each complete run equals emusim_task on its task file
 for id in r0000 r0003; do
@@ -62,7 +75,7 @@ wait "$pid" 2> /dev/null || true
 done_before=$(ls "$work"/killed/runs/*/DONE | wc -l)
 complete_before=$(grep -l '^ok' "$work"/killed/runs/*/DONE | wc -l)
 test "$done_before" -lt 6
-"$sweep" --sweep "$work/small.csv" --output "$work/killed" --jobs 2 > "$work/killed2.log"
+expect 3 "$work/killed2.log" "$sweep" --sweep "$work/small.csv" --output "$work/killed" --jobs 2
 grep -q "resuming in" "$work/killed2.log"
 grep -q "$complete_before skipped (complete), $((6 - complete_before)) ran" "$work/killed2.log"
 cmp "$work/j2/sweep.csv" "$work/killed/sweep.csv"
@@ -70,23 +83,37 @@ test -z "$(ls -d "$work"/killed/runs/*.tmp-* 2> /dev/null)"  # the killed run's 
 echo "killed after $done_before run markers ($complete_before complete); the rerun skipped $complete_before"
 
 # 4. the cluster hooks
-"$sweep" --sweep "$work/small.csv" --output "$work/hooks" --prepare > "$work/prepare.log"
+expect 0 "$work/prepare.log" "$sweep" --sweep "$work/small.csv" --output "$work/hooks" --prepare
 grep -q "6 runs x 2 conditions, prepared in" "$work/prepare.log"
-test "$(ls "$work/hooks/runs" | wc -l)" = 0 && test -f "$work/hooks/manifest.csv"
-"$sweep" --output "$work/hooks" --runs 1-2 --jobs 2 > /dev/null
-test "$(ls "$work/hooks/runs" | wc -l)" = 2
-"$sweep" --collect "$work/hooks" | grep -q "collected 6 runs (2 ok, 0 failed, 4 missing)"
-"$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "2 skipped (complete), 4 ran, 2 of them failed"
-"$sweep" --collect "$work/hooks" > /dev/null
+test "$(folders "$work/hooks")" = 0 && test -f "$work/hooks/manifest.csv"
+expect 0 "$work/runs12.log" "$sweep" --output "$work/hooks" --runs 1-2 --jobs 2
+test "$(folders "$work/hooks")" = 2
+expect 3 "$work/collect1.log" "$sweep" --collect "$work/hooks"
+grep -q "collected 6 runs (2 ok, 0 failed, 4 missing, 0 damaged)" "$work/collect1.log"
+grep -q "^  run r0000 missing: runs/r0000 does not exist$" "$work/collect1.log"
+grep -q "^4 of 6 runs are not ok (0 failed, 4 missing, 0 damaged): see $work/hooks/sweep.csv$" "$work/collect1.log"
+expect 0 "$work/runs05.log" "$sweep" --output "$work/hooks" --runs 0-5 --jobs 2  # failed runs: still 0
+grep -q "2 skipped (complete), 4 ran, 2 of them failed" "$work/runs05.log"
+expect 3 "$work/collect2.log" "$sweep" --collect "$work/hooks"
+grep -q "^2 of 6 runs failed: see $work/hooks/sweep.csv$" "$work/collect2.log"
 cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
 # A run written by another emusim version (its summary.csv in landed main's 11-column format,
-# before the angle columns) is not complete: collect counts it missing, the next run redoes it,
-# and the table is whole again (no two formats in one table).
+# before the angle columns, or its DONE without the file list) is not complete: collect counts
+# it damaged, the next run redoes it, and the table is whole again (no two formats in one table).
 old=$(grep -l '^ok' "$work"/hooks/runs/*/DONE | head -1)
+old_id=$(basename "$(dirname "$old")")
 sed -i '1s/,initial_angle_deg,final_angle_deg$//' "$(dirname "$old")/summary.csv"
-"$sweep" --collect "$work/hooks" | grep -q "(3 ok, 2 failed, 1 missing)"
-"$sweep" --output "$work/hooks" --runs 0-5 --jobs 2 | grep -q "3 skipped (complete), 3 ran, 2 of them failed"
-"$sweep" --collect "$work/hooks" > /dev/null
+expect 3 "$work/collect3.log" "$sweep" --collect "$work/hooks"
+grep -q "(3 ok, 2 failed, 0 missing, 1 damaged)" "$work/collect3.log"
+grep -q "^  run $old_id damaged: summary.csv is [0-9]* bytes, DONE says [0-9]*$" "$work/collect3.log"
+expect 0 "$work/runs05b.log" "$sweep" --output "$work/hooks" --runs 0-5 --jobs 2
+grep -q "3 skipped (complete), 3 ran, 2 of them failed" "$work/runs05b.log"
+grep -q "^  run $old_id was damaged (summary.csv is" "$work/runs05b.log"
+printf 'ok\n' > "$old"  # main's marker: no file list
+expect 3 "$work/collect4.log" "$sweep" --collect "$work/hooks"
+grep -q "^  run $old_id damaged: DONE lists no files (written by an older emusim_sweep, or by hand)$" "$work/collect4.log"
+expect 0 "$work/runs05c.log" "$sweep" --output "$work/hooks" --runs 0-5 --jobs 2
+expect 3 "$work/collect5.log" "$sweep" --collect "$work/hooks"
 cmp "$work/j2/sweep.csv" "$work/hooks/sweep.csv"
 if "$sweep" --output "$work/hooks" --runs 4-9 2> "$work/range.err"; then exit 1; fi
 grep -q "outside its runs 0-5" "$work/range.err"

@@ -4,20 +4,30 @@
 //   DIR/sweep.csv     one row per run x condition x coordinate: run_id[,group,change], every
 //                     varied value, then the run folder's summary.csv columns (condition,
 //                     status, error, coordinate, work_J, positive_work_J, negative_work_J,
-//                     max_torque_Nm, min_torque_Nm, torque_range_Nm, suit_work_J); a run with
-//                     no complete folder gives one row per condition with status "missing"
+//                     max_torque_Nm, min_torque_Nm, torque_range_Nm, suit_work_J); a run
+//                     whose folder does not pass the run folder check (RunFolderCheck.h)
+//                     gives one row per condition with status "missing" (no folder) or
+//                     "damaged" (its reason in the error column)
 //   DIR/headline.csv  run prefix, figure, value (payload study headline figures)
 //   DIR/findings.csv  run prefix, finding, holds
 // One-at-a-time sweeps also: sensitivity.csv and sensitivity_findings.csv (SensitivityStudy.h's
 // formats) and findings_robustness.csv (finding,thesis,robustness,flips: findingRobustness over
-// the successful runs), and sensitivity.md (sensitivityMarkdown).
+// the successful runs) with findings_robustness.md (its markdown table): only when every run is ok;
+// otherwise they are removed. Every run folder is read through verifyRunFolder. The caller holds
+// the sweep folder's lock (SweepLock.h) exclusively.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace emusim {
 
+struct SweepRunProblem {
+  std::string id, state, reason;  // state: "missing" or "damaged"
+};
+
 struct SweepCollectStats {
-  std::size_t runs = 0, ok = 0, failed = 0, missing = 0;
+  std::size_t runs = 0, ok = 0, failed = 0, missing = 0, damaged = 0;
+  std::vector<SweepRunProblem> notCollected;  // the missing and damaged runs, in run order
 };
 
 SweepCollectStats collectSweep(const std::string& dir);

@@ -6,10 +6,13 @@
 //   DIR/manifest.csv     run_id[,group,change],<one column per varied parameter>: the runs
 //   DIR/tasks/<id>.csv   each run's task file (the base with the run's task-file values)
 //   DIR/runs/<id>/       written by the runs (SweepRunFolder.h)
+//   DIR/.emusim-sweep.lock, DIR/runs/<id>.lock   the locks (SweepLock.h)
 // The values are written as the shortest text that reads back exactly; the runs use the values
 // as read back from the manifest, so any engine that reads it runs the same runs.
+#include "emusim/foundation/FolderLock.h"
 #include "emusim/sweep/SweepPlan.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,15 +39,16 @@ struct SweepManifest {
 struct PreparedSweep {
   SweepManifest manifest;
   bool existed = false;  // DIR was prepared before from the same sweep file
+  std::unique_ptr<FolderLock> lock;  // DIR's lock (SweepLock.h), held exclusively
 };
 
-// Validates and expands the sweep file and writes DIR whole (built in DIR.tmp-PID, renamed), or,
-// if DIR was prepared from the same sweep file, base task and expansion, leaves it as it is.
-// Throws emusim::Error, DIR unchanged, for an invalid sweep, a run task file that does not load,
-// or a DIR prepared from something else (or not a sweep folder).
+// Validates and expands the sweep file and writes DIR (built in DIR.tmp-PID, then moved into DIR,
+// manifest.csv last), or, if DIR was prepared from the same sweep file, base task and expansion,
+// leaves it as it is; either way under DIR's exclusive lock, returned held. Every run's task
+// file must load and the recording interval must divide every run's duration. Throws
+// emusim::Error, DIR unchanged, for an invalid sweep, a run task file that does not load or does
+// not fit the interval, a DIR prepared from something else (or not a sweep folder), or a DIR
+// another process holds.
 PreparedSweep prepareSweep(const std::string& sweepFile, const std::string& dir);
-
-// Whether runs/<id> holds a complete, successful run (its marker says ok).
-bool runComplete(const std::string& dir, const std::string& id);
 
 }  // namespace emusim

@@ -12,7 +12,16 @@
 //   headline.csv        figure,value: the payload study's headline figures (headlineFigures)
 //   findings.csv        finding,holds,thesis: the study's findings (evaluateFindings)
 //                       (these two for payload_translation runs whose conditions all ran)
-//   DONE                the marker, written last: "ok" or "failed: <first condition's error>"
+//   DONE                the marker, written last, one item a line:
+//                         ok | failed: <first condition's error>
+//                         emusim_sweep run marker 1
+//                         run <id>
+//                         value <parameter> <value>        one per varied parameter
+//                         file <size> <16 hex> <path>      every other file, sorted, with its
+//                                                          size in bytes and FNV-1a 64 checksum
+//                         end <N> files
+//                       so a file cut short, changed, deleted or copied from another run, or a
+//                       folder copied or linked from another run, fails RunFolderCheck.h's check
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/tasks/TaskResult.h"
 
@@ -28,16 +37,19 @@ struct SweepConditionRun {
   TaskResult result;  // when ok
 };
 
-// Writes the run's folder, replacing an earlier (failed or partial) one. studyFigures: also the
-// headline and findings files. Throws emusim::Error if a file cannot be written.
+// Writes the run's folder, replacing an earlier (failed or damaged) one: the new folder is built
+// aside, the old one moved aside, the new one renamed in and the old one removed; if the rename
+// fails the old one is put back. studyFigures: also the headline and findings files. Throws
+// emusim::Error naming the run folder and the OS error if a file cannot be written, the old
+// folder cannot be moved aside or, once replaced, removed.
 void writeRunFolder(const std::string& dir, const SweepManifest& manifest, const SweepRun& run,
                     const std::vector<SweepConditionRun>& conditions, bool studyFigures);
 
 // summary.csv's text for the conditions (the rows the collected sweep.csv is made of).
 std::string runSummaryCsv(const std::vector<SweepConditionRun>& conditions);
 // Its header line (without the newline). A run folder whose summary.csv has another header was
-// written by another version of emusim: it is not complete (resume redoes it, collect counts it
-// missing), so no two formats are ever collected into one table.
+// written by another version of emusim: it is damaged (resume redoes it, collect says so), so no
+// two formats are ever collected into one table.
 const std::string& runSummaryHeader();
 // True when `dir/runs/<id>/summary.csv` starts with runSummaryHeader().
 bool runSummaryCurrent(const std::string& runFolder);

@@ -1,17 +1,22 @@
 #pragma once
 // Runs runs [first, last] of a prepared sweep folder (SweepManifest.h) on a pool of threads:
 // every (run, condition) is one job of runTaskJobs (TaskBatch.h), in run order, each run's
-// folder written as soon as its last condition is done. Complete runs are skipped; a failed run
-// (or one that never finished) is run again. A failing condition is recorded in its run's folder
-// and the sweep goes on.
+// folder written as soon as its last condition is done. Complete runs (those that pass
+// verifyRunFolder, RunFolderCheck.h, and say ok) are skipped; a failed, missing or damaged run is
+// run again. A failing condition is recorded in its run's folder and the sweep goes on. Each run
+// is done under its lock (SweepLock.h): a run another process holds is skipped and listed.
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace emusim {
 
 struct SweepRunStats {
   std::size_t selected = 0, skipped = 0, ran = 0, failed = 0;
+  std::vector<std::pair<std::string, std::string>> damaged;  // (id, reason): found damaged, redone
+  std::vector<std::string> busy;  // runs another process was doing: not touched
   double wall_s = 0;
   // The sweep's own share of wall_s: reading the manifest and the run task files, and writing
   // the run folders (summary, headline figures, findings, the condition files, the marker).
