@@ -46,7 +46,8 @@ LABELS = {"unreachable": ("beyond the arms' reach", "xxx"),
           "no_posture": ("reachable, no start posture inside the joint ranges", "///"),
           "out_of_range": ("a joint leaves its range during the pull", "..."),
           "invalid": ("another validity check failed", "\\\\\\"),
-          "failed": ("failed otherwise", "ooo")}
+          "failed": ("failed otherwise", "ooo"),
+          "incomplete": ("not run, or its run folder is damaged (rerun the sweep)", "---")}
 
 
 def failure_kind(error):
@@ -70,7 +71,8 @@ def cell_states(rows):
         key = (float(r["grasp_offset_x"]), float(r["grasp_offset_y"]))
         c = r["condition"]
         if r["status"] != "ok":
-            kind = failure_kind(r["error"])
+            # missing or damaged (emusim_sweep --collect's run folder check): no result, not a failure
+            kind = failure_kind(r["error"]) if r["status"] == "failed" else "incomplete"
             cells[key][c] = (kind, None)
             continue
         state, total = cells[key].get(c, ("ok", 0.0))
