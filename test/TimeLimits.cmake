@@ -59,6 +59,7 @@ set(EMUSIM_TIME_LIMITS
   # sweep
   "sweep.local_engine_resume_failures_hooks|9.4|60"
   "sweep.bad_sweep_files_rejected_nothing_written|0.7|30"
+  "sweep.damaged_runs_redone_and_one_process_per_folder|60|240"
   "sweep.shipped_workspace_map_and_sensitivity|129|600"
   "sweep.slurm_engine_equals_local_and_resumes|135|600"
   # fuzz replays and the benchmark smoke run

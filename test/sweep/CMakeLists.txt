@@ -21,4 +21,10 @@ set_tests_properties(sweep.shipped_workspace_map_and_sensitivity PROPERTIES LABE
 # test/sweep/measure_sweep.sh (README, Sweeps), not under CTest: timings on shared cores are
 # not a test.
 
+# Issue 19: damaged run folders found and redone, one process per sweep folder, a run folder
+# that cannot be replaced.
+add_test(NAME sweep.damaged_runs_redone_and_one_process_per_folder
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_damaged_runs_test.sh $<TARGET_FILE:emusim_sweep_tool>
+          ${CMAKE_CURRENT_BINARY_DIR}/damaged)
+
 emusim_time_limits_here()
