@@ -14,6 +14,7 @@ emusim_add_test(humanmodel_test
     InverseDynamicsSolver_test.cpp
     KinematicsTable_test.cpp
     StorageTable_test.cpp
+    StorageTableDegrees_test.cpp
     LoopClosure_test.cpp
     EmuMassProperties_test.cpp
     Posture_test.cpp

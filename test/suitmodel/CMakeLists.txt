@@ -9,6 +9,7 @@ emusim_add_test(suitmodel_tests
     identification_bad_data_test.cpp
     recording_legs_test.cpp
     preisach_model_test.cpp
+    preisach_history_exact_test.cpp
     preisach_reference_test.cpp
     suit_definition_test.cpp
     suit_definition_curves_test.cpp
