@@ -188,7 +188,7 @@ TEST_CASE("Capacity 5: the innermost pair is forgotten, the outer loop kept") {
 // (interface_t60.csv is (0, 74, 45) deg): the elbow's history after 35 -> 74 -> 45 -> rising
 // through 64 deg is exactly its minimum angle (0 deg: the loop file's first angle), 74 and 45;
 // going on past 74 wipes the pair out.
-TEST_CASE("Figure 4.2 interface: minimum angle, 74 and 45 deg exactly, rising; past 74 only the minimum") {
+TEST_CASE("Figure 4.2 interface: minimum angle, 74 and 45 deg exactly, rising, and past 74 only the minimum") {
   const PreisachModel m = elbow();
   CHECK(m.surface().minAngle_rad() == 0.0);
   PreisachHistory h = m.makeHistory(InitialBranch::Ascending, rad(35));
