@@ -37,8 +37,10 @@ add_test(NAME foundation.readme_snippets_match_their_files
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}/README.md
     ${PROJECT_SOURCE_DIR}/test/consumer/snippets)
 
-# Every test has a time limit (test/TimeLimits.cmake), Catch2 cases included.
+# Every test has a time limit (test/TimeLimits.cmake), Catch2 cases included, and no Catch2
+# case name is split by CTest (a ';' in it).
 add_test(NAME foundation.every_test_has_a_time_limit
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_time_limits.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR})
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_time_limits.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/test)
 
 emusim_time_limits_here()

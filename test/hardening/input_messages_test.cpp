@@ -84,7 +84,7 @@ TEST_CASE("Input files must be regular files: a directory or a device is named a
   std::remove(link.c_str());
 }
 
-TEST_CASE("Input files: empty, too large, CR-only and NUL bytes are named; LF and CRLF read alike") {
+TEST_CASE("Input files: empty, too large, CR-only and NUL bytes are named, and LF and CRLF read alike") {
   const TempFile empty("empty.csv", "");
   CHECK_THAT(messageOf([&] { CsvTable::readFile(empty.path()); }), Contains(empty.path() + ": the CSV file is empty"));
   const TempFile cr("cr.csv", "a,b\r1,2\r3,4\r");
@@ -128,7 +128,7 @@ TEST_CASE("Payload parameters set in code get the task file's physical bounds, n
              Contains("payload mass (payload_mass) = 4.94066e-324 kg is outside its physical bounds [0.01, 10000] kg"));
 }
 
-TEST_CASE("Handwheel: a huge turn angle is out of range, not zero; a huge axis is normalised") {
+TEST_CASE("Handwheel: a huge turn angle is out of range, not zero, and a huge axis is normalised") {
   HandwheelParameters p = wheel();
   p.angle_rad = 1e308 * M_PI / 180;  // turn_angle 1e308 deg: infinite in radians
   const std::string m = messageOf([&] { HandwheelTask t(p, "wheel"); });

@@ -22,7 +22,7 @@ std::unique_ptr<HumanModel> astronaut() {
 }
 }  // namespace
 
-TEST_CASE("JointRangeCheck: a motion inside the ranges passes; the worst frame outside is named with its cause") {
+TEST_CASE("JointRangeCheck: a motion inside the ranges passes, and the worst frame outside is named with its cause") {
   const auto m = astronaut();
   const JointRangeCheck check(*m);
   const std::vector<std::string> names{"r_knee_flexion", "r_elbow_flexion", "not_a_coordinate"};

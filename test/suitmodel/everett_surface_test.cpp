@@ -35,7 +35,7 @@ TEST_CASE("Everett surface boundaries: zero on the diagonal, the major branches 
   }
 }
 
-TEST_CASE("Everett cells reproduce node values; bilinear diagonal cells are the thesis's planes") {
+TEST_CASE("Everett cells reproduce node values, and bilinear diagonal cells are the thesis's planes") {
   const EverettSurface s = surfaceFor("knee", SurfaceInterpolation::Bilinear);
   const auto& x = s.nodes_rad();
   for (std::size_t i = 0; i < x.size(); ++i)

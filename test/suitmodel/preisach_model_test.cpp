@@ -167,7 +167,7 @@ TEST_CASE("Monotone legs under random histories") {
   }
 }
 
-TEST_CASE("Passivity: closed cycles absorb energy; the major cycle absorbs the loop area") {
+TEST_CASE("Passivity: closed cycles absorb energy, and the major cycle absorbs the loop area") {
   std::mt19937 rng(7);
   for (SurfaceInterpolation interp : kBoth) {
     const PreisachModel m = test::modelFor("elbow", interp);

@@ -297,7 +297,7 @@ TEST_CASE("Bad task options are rejected clearly") {
   CHECK_THROWS_AS(build(o), Error);
 }
 
-TEST_CASE("A grasp offset moves the hands by the offset; the rigid lower body stays at the posture") {
+TEST_CASE("A grasp offset moves the hands by the offset, and the rigid lower body stays at the posture") {
   const SimTK::Vec3 offset(-0.1, 0.05, 0);  // 10 cm nearer the astronaut, 5 cm higher: within reach
   PayloadTaskOptions base;
   base.condition.lowerBody = LowerBody::Rigid;
