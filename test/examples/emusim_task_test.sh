@@ -125,6 +125,6 @@ test -e "$work/not_ours/precious.txt"
 # A trailing slash names the same folder (the earlier output is replaced, not lost).
 "$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
 "$tool" --task handwheel --output "$work/slash/" --conditions rigid_unsuited --no-figures > /dev/null
-test -f "$work/slash/checks.csv" && test -f "$work/slash/.emusim-output"
+test -f "$work/slash/checks.csv"; test -f "$work/slash/.emusim-output"
 test -z "$(ls -A "$work" | grep -e "^\.slash\.emusim-")"  # no staging, old or lock file left
 echo "emusim_task: 3 task files run and checked, 8 bad task files and 7 bad command lines rejected"

@@ -11,7 +11,7 @@ urdf=$models/astronaut/astronaut.urdf
 "$task" --task spartan_payload --conditions rigid_suited --output "$work/task" --no-figures > "$work/task.log"
 mot=$work/task/rigid_suited/coordinates.mot
 "$id" --urdf "$urdf" --kinematics "$mot" --output "$work/id.sto" --suit
-test -s "$work/id.sto" && test -s "$work/id_suit_cost.csv"
+test -s "$work/id.sto"; test -s "$work/id_suit_cost.csv"
 # Tolerances. Moment: the damping c * thetadot (c = 10 N m s/rad) on the spline's speed, which at
 # the record's ends differs from the integrator's by up to ~1e-5 rad/s (observed 1.4e-4 N m at
 # t = 0; elsewhere far less); 1e-3 N m. Power: the same speed error times the torque, observed

@@ -17,7 +17,7 @@ grep -q "^[1-9][0-9]* of 49 runs failed: see $work/map/sweep.csv$" "$work/map.er
 echo "workspace map: $(echo "$end - $start" | bc) s wall on $(nproc) cores"
 test "$(awk -F, 'NR > 2' "$work/map/manifest.csv" | wc -l)" = 49
 /usr/bin/python3 "$plot" "$work/map"
-test -s "$work/map/figures/workspace_work.png" && test -s "$work/map/figures/workspace_premium.png"
+test -s "$work/map/figures/workspace_work.png"; test -s "$work/map/figures/workspace_premium.png"
 # The thesis's grasp (offset exactly 0, 0: run r0045 of the 7 x 7 grid) ran in all four
 # conditions: 4 x 31 coordinate rows, all ok.
 grep -q '^r0045,0,0$' "$work/map/manifest.csv"
@@ -80,6 +80,6 @@ sys.exit(1 if bad else 0)
 PY
 "$sweep" --sweep spartan_sensitivity --output "$work/sens" > "$work/sens.log"
 /usr/bin/python3 "$plot" "$work/sens"
-test -s "$work/sens/figures/tornado_totals.png" && test -s "$work/sens/findings_robustness.md"
+test -s "$work/sens/figures/tornado_totals.png"; test -s "$work/sens/findings_robustness.md"
 grep -q "robust\|fragile\|not reproduced" "$work/sens/findings_robustness.csv"
 echo "shipped sweeps: all checks passed"

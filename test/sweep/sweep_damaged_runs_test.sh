@@ -52,7 +52,7 @@ damage() {
   expect 0 "$d.resume.log" "$sweep" --sweep "$work/small.csv" --output "$d" --jobs 2
   grep -q "run r0001 was damaged ($reason" "$d.resume.log" || fail "$name resume: $(cat "$d.resume.log")"
   grep -q "2 skipped (complete), 1 ran, 0 of them failed" "$d.resume.log" || fail "$name resume: $(cat "$d.resume.log")"
-  test ! -L "$d/runs/r0001" && test -d "$d/runs/r0001"
+  test ! -L "$d/runs/r0001"; test -d "$d/runs/r0001"
   cmp "$work/ref/sweep.csv" "$d/sweep.csv"
   echo "$name: damaged, redone"
 }
@@ -75,13 +75,13 @@ condition_files,no,-,test: summaries only
 perturb:payload_mass,10,%,test
 CSV
 expect 0 "$work/oat.log" "$sweep" --sweep "$work/oat.csv" --output "$work/oat" --jobs 2
-test -s "$work/oat/findings_robustness.csv" && test -s "$work/oat/runs/r0002/findings.csv"
+test -s "$work/oat/findings_robustness.csv"; test -s "$work/oat/runs/r0002/findings.csv"
 cp "$work/oat/findings_robustness.csv" "$work/robustness.csv"
 for f in headline.csv findings.csv; do
   rm "$work/oat/runs/r0002/$f"
   expect 3 "$work/oat.$f.log" "$sweep" --collect "$work/oat"
   grep -q "^  run r0002 damaged: $f is missing (DONE lists it)" "$work/oat.$f.log" || fail "$f: $(cat "$work/oat.$f.log")"
-  test ! -e "$work/oat/findings_robustness.csv" && test ! -e "$work/oat/sensitivity.csv"
+  test ! -e "$work/oat/findings_robustness.csv"; test ! -e "$work/oat/sensitivity.csv"
   expect 0 "$work/oat.$f.resume.log" "$sweep" --sweep "$work/oat.csv" --output "$work/oat" --jobs 2
   grep -q "2 skipped (complete), 1 ran" "$work/oat.$f.resume.log"
   cmp "$work/robustness.csv" "$work/oat/findings_robustness.csv"

@@ -9,7 +9,8 @@
 #     rest missing;
 #  5. a changed sweep file in an existing folder is an error;
 #  6. the exit status: 3 when the sweep completed with failed runs (the unreachable grasps), with
-#     the count on stderr; --runs exits 0 with failed runs; --collect 3 with missing ones.
+#     the count on stderr; --runs exits 0 with failed runs; --collect 3 with missing ones;
+#  7. the Slurm engine's pending list (a stand-in sbatch): only the runs that are not complete.
 # Usage: sweep_engine_test.sh EMUSIM_SWEEP EMUSIM_TASK WORK_DIR
 set -euo pipefail
 sweep=$1 task=$2 work=$3
@@ -85,7 +86,7 @@ echo "killed after $done_before run markers ($complete_before complete); the rer
 # 4. the cluster hooks
 expect 0 "$work/prepare.log" "$sweep" --sweep "$work/small.csv" --output "$work/hooks" --prepare
 grep -q "6 runs x 2 conditions, prepared in" "$work/prepare.log"
-test "$(folders "$work/hooks")" = 0 && test -f "$work/hooks/manifest.csv"
+test "$(folders "$work/hooks")" = 0; test -f "$work/hooks/manifest.csv"
 expect 0 "$work/runs12.log" "$sweep" --output "$work/hooks" --runs 1-2 --jobs 2
 test "$(folders "$work/hooks")" = 2
 expect 3 "$work/collect1.log" "$sweep" --collect "$work/hooks"
@@ -124,4 +125,18 @@ grep -q "is not a prepared sweep folder" "$work/nothing.err"
 sed 's/1000 1200/1000 1300/' "$work/small.csv" > "$work/changed.csv"
 if "$sweep" --sweep "$work/changed.csv" --output "$work/j2" 2> "$work/changed.err"; then exit 1; fi
 grep -q "was prepared from a different sweep file" "$work/changed.err"
+# 7. the Slurm engine submits exactly the runs that are not complete: in j2 the two failed ones
+# (r0004, r0005), through a stand-in sbatch on the PATH that records its arguments and prints a
+# job id (the real cluster is test/slurm's; this is the pending list alone).
+mkdir -p "$work/fakebin"
+cat > "$work/fakebin/sbatch" <<'SH'
+#!/usr/bin/env bash
+printf '%s\n' "$@" > "$(dirname "$0")/sbatch.args"
+echo 4242
+SH
+chmod +x "$work/fakebin/sbatch"
+expect 0 "$work/slurm.log" env PATH="$work/fakebin:$PATH" "$sweep" --sweep "$work/small.csv" --output "$work/j2" --engine slurm --no-wait
+[ "$(cat "$work/j2/slurm/chunks-1.txt")" = "$(printf '4-4\n5-5')" ] ||
+  { echo "FAIL: the Slurm engine submitted $(tr '\n' ' ' < "$work/j2/slurm/chunks-1.txt"), not the failed runs 4 and 5"; exit 1; }
+grep -q "^--array=0-1$" "$work/fakebin/sbatch.args"
 echo "sweep engine: all checks passed"
