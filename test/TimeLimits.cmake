@@ -57,11 +57,11 @@ set(EMUSIM_TIME_LIMITS
   "examples.inverse_dynamics_suit_cost_of_a_task_motion|5.0|30"
   "examples.suit_cost_worked_example|1.5|30"
   # sweep
-  "sweep.local_engine_resume_failures_hooks|9.4|60"
+  "sweep.local_engine_resume_failures_hooks|18|80"
   "sweep.bad_sweep_files_rejected_nothing_written|0.7|30"
-  "sweep.damaged_runs_redone_and_one_process_per_folder|60|240"
-  "sweep.shipped_workspace_map_and_sensitivity|129|600"
-  "sweep.slurm_engine_equals_local_and_resumes|135|600"
+  "sweep.damaged_runs_redone_and_one_process_per_folder|16|70"
+  "sweep.shipped_workspace_map_and_sensitivity|133|540"
+  "sweep.slurm_engine_equals_local_and_resumes|135|540"
   # fuzz replays and the benchmark smoke run
   "fuzz.csv_table: seeds and regression inputs replay cleanly|0.1|30"
   "fuzz.major_loop: seeds and regression inputs replay cleanly|0.1|30"
