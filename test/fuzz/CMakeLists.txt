@@ -50,4 +50,8 @@ foreach(t ${EMUSIM_FUZZ_TARGETS})
   target_compile_definitions(${exe} PRIVATE EMUSIM_FUZZ_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endforeach()
 
+# The fuzz build (EMUSIM_FUZZ, cmake/sanitize.sh) adds this folder without test/CMakeLists.txt.
+if(NOT COMMAND emusim_time_limits_here)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/../TimeLimits.cmake)
+endif()
 emusim_time_limits_here()
