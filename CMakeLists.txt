@@ -21,12 +21,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 include(GNUInstallDirs)
 include(cmake/EmusimTargets.cmake)
+include(cmake/EmusimPython.cmake)
 
 # Simbody and urdfdom are needed by the suitjoint, humanmodel (and later) libraries only;
 # the Preisach core in suitmodel does not include Simbody.
 find_package(Simbody 3.7 REQUIRED)
 find_package(urdfdom REQUIRED)
 
+emusim_install_guard()  # the first install rule: nothing is copied unless everything is built
 add_subdirectory(foundation)
 add_subdirectory(suitmodel)
 add_subdirectory(suitjoint)
@@ -53,6 +55,22 @@ install(TARGETS emusim EXPORT emusimTargets)
 if(EMUSIM_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# The figure scripts, in bin/ beside the programs (cmake/EmusimPython.cmake); every program
+# depends on them, so the Quick start's one target brings its figure script along. (The two model
+# generators, models/astronaut/generate_astronaut.py and models/samples/make_reach_motion.py, use
+# only Python's standard library and write beside themselves: they stay in models/.)
+foreach(script
+    tasks/tools/plot_task.py
+    suitmodel/tools/plot_identification.py
+    sweep/tools/plot_sweep.py
+    sweep/tools/plot_breakpoints.py
+    examples/plot_elbow_hysteresis.py
+    examples/plot_spartan_payload.py)
+  emusim_add_script(${script})
+endforeach()
+add_custom_target(emusim_scripts ALL DEPENDS ${EMUSIM_SCRIPTS})
+emusim_install_set_target()
 if(EMUSIM_FUZZ)
   add_subdirectory(test/fuzz)
 elseif(EMUSIM_BUILD_TESTS)

@@ -3,11 +3,15 @@
 #   run   - runs the main job: the Spartan payload study (thesis sections 3.3.2 and 4.2), four
 #           conditions, into results/spartan_payload/
 #   test  - runs the whole CTest suite
+#   install PREFIX - builds what an install needs (the libraries, every program and script; no
+#           tests) and installs into PREFIX. A PREFIX that does not exist yet is filled beside it
+#           and renamed into place when complete, so a failed install leaves no PREFIX at all; into
+#           an existing PREFIX (/usr/local, say) the install starts only when every file is built.
 # Environment: EMUSIM_BUILD_DIR (default ./build), EMUSIM_WERROR=ON|OFF (default OFF).
 set -euo pipefail
 mode=${1:-}
-if [[ "$mode" != run && "$mode" != test ]]; then
-  echo "usage: bash cmake/quickstart.sh run|test" >&2
+if [[ "$mode" != run && "$mode" != test && "$mode" != install ]] || [[ "$mode" == install && $# -ne 2 ]]; then
+  echo "usage: bash cmake/quickstart.sh run|test|install PREFIX" >&2
   exit 2
 fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,6 +23,19 @@ if [[ "$mode" == run ]]; then
   # Only what the main job needs: the study program and the libraries under it (no tests).
   cmake --build "$build" -j"$(nproc)" --target spartan_payload
   "$build/bin/spartan_payload" --output "$root/results/spartan_payload"
+elif [[ "$mode" == install ]]; then
+  prefix=$(realpath -m "$2")
+  cmake --build "$build" -j"$(nproc)" --target emusim_install_set
+  if [[ -e "$prefix" ]]; then
+    cmake --install "$build" --prefix "$prefix"
+  else
+    staging="$prefix.partial-$$"
+    trap 'rm -rf "$staging"' EXIT
+    cmake --install "$build" --prefix "$staging"
+    mv -T "$staging" "$prefix"
+    trap - EXIT
+  fi
+  echo "installed emusim into $prefix (programs in $prefix/bin; CMake package: -DCMAKE_PREFIX_PATH=$prefix)"
 else
   emusim_install_missing "${emusim_test_packages[@]}"
   cmake --build "$build" -j"$(nproc)"

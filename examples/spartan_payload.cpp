@@ -9,6 +9,7 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/PythonScripts.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/TaskBatch.h"
@@ -93,13 +94,6 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-std::string scriptPath() {
-  for (const std::string& p : {std::string(EMUSIM_EXAMPLES_DIR) + "/plot_spartan_payload.py",
-                               std::string(EMUSIM_INSTALL_SCRIPTS_DIR) + "/plot_spartan_payload.py"})
-    if (std::filesystem::exists(p)) return p;
-  return "";
-}
-
 // The figures script, started before the simulations so that Python and matplotlib load while
 // they run (about 0.5 s of the main job): it waits on its standard input and draws when told
 // "go", once the data files are written; if the study fails first, the pipe closes and it exits
@@ -116,7 +110,7 @@ public:
     posix_spawn_file_actions_addclose(&io, fds[1]);
     posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&io, STDOUT_FILENO, STDERR_FILENO);
-    const std::string python = "/usr/bin/python3", wait = "--wait-for-go";
+    const std::string python = emusim::pythonInterpreter(), wait = "--wait-for-go";
     std::vector<char*> args{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()), const_cast<char*>(wait.c_str()),
                             const_cast<char*>(dir.c_str()), nullptr};
     const int spawned = posix_spawn(&pid_, python.c_str(), &io, nullptr, args.data(), environ);
@@ -243,8 +237,7 @@ int run(int argc, char** argv) {
   // The figures script starts now, to load while the simulations run (it draws on "go").
   std::unique_ptr<PlotProcess> plotter;
   if (figures) {
-    const std::string script = scriptPath();
-    if (script.empty()) throw emusim::Error("plot_spartan_payload.py not found (use --no-figures to skip the figures)");
+    const std::string script = emusim::scriptBesideProgram("plot_spartan_payload.py");
     plotter = std::make_unique<PlotProcess>(script, tmp.string());
   }
   std::vector<emusim::PayloadTaskOptions> options;  // the main start's conditions, then the other's

@@ -11,13 +11,15 @@ emusim_add_library(foundation
     src/OutputFolder.cpp
     src/ModelFiles.cpp
     src/NumberFormat.cpp
+    src/PythonScripts.cpp
     src/StorageTable.cpp
     src/TextFile.cpp
     src/Version.cpp
   SHARED)
 target_compile_definitions(emusim_foundation PRIVATE
   EMUSIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-  EMUSIM_LIBDIR_TO_MODELS="${EMUSIM_LIBDIR_TO_MODELS}")
+  EMUSIM_LIBDIR_TO_MODELS="${EMUSIM_LIBDIR_TO_MODELS}"
+  EMUSIM_PYTHON_INTERPRETER="${EMUSIM_PYTHON}")
 target_link_libraries(emusim_foundation PRIVATE ${CMAKE_DL_LIBS})
 
 # emusim/foundation/Version.h: generated into the build tree, installed beside the other headers.

@@ -24,4 +24,3 @@ emusim_add_tool(hysteresis_trace SOURCES tools/hysteresis_trace.cpp DEPENDS emus
 # The tool checks a recording of a named suit joint against the astronaut's range of motion
 # (the URDF, read by emusim_humanmodel, defined later in the tree; resolved at generation).
 emusim_add_tool(identify_suit_joint SOURCES tools/identify_suit_joint.cpp DEPENDS emusim::suitmodel emusim_humanmodel)
-install(FILES tools/plot_identification.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

@@ -25,4 +25,3 @@ emusim_add_library(sweep
 # emusim_spartan (studies/spartan, defined later in the tree; resolved at generation).
 emusim_add_tool(emusim_sweep_tool SOURCES tools/emusim_sweep.cpp DEPENDS emusim::sweep emusim_spartan)
 set_target_properties(emusim_sweep_tool PROPERTIES OUTPUT_NAME emusim_sweep)
-install(FILES tools/plot_sweep.py tools/plot_breakpoints.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

@@ -52,4 +52,3 @@ target_link_libraries(emusim_tasks PRIVATE ${CMAKE_DL_LIBS})  # TaskPluginLoader
 
 emusim_add_tool(emusim_task SOURCES tools/emusim_task.cpp DEPENDS emusim::tasks)
 emusim_add_tool(inverse_dynamics SOURCES tools/inverse_dynamics.cpp DEPENDS emusim::tasks)
-install(FILES tools/plot_task.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

@@ -33,6 +33,10 @@ set(EMUSIM_TIME_LIMITS
   "foundation.install_tree_consumer_builds_and_runs|19.8|120"
   "foundation.readme_snippets_match_their_files|0.2|30"
   "foundation.every_test_has_a_time_limit|0.3|30"
+  "foundation.scripts_run_with_the_configured_python|12|60"
+  "foundation.every_script_answers_help|6|30"
+  # a fresh copy: the Quick start's build and study run, then the rest of the install set
+  "foundation.install_after_quickstart_run|700|2800"
   # suitmodel
   "suitmodel.hysteresis_trace_cli|0.8|30"
   "suitmodel.identify_suit_joint_cli|5.3|30"

@@ -13,9 +13,9 @@ the output is byte-for-byte reproducible.
 
 usage: make_reach_motion.py [OUTPUT]   (default: reach_cycles_synthetic.mot beside this script)
 """
+import argparse
 import math
 import os
-import sys
 
 COORDINATES = [
     'r_ankle_rotation', 'r_ankle_inversion', 'r_ankle_flexion', 'r_knee_flexion', 'r_hip_rotation',
@@ -46,8 +46,14 @@ def angle_deg(coordinate, t):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                            'reach_cycles_synthetic.mot')
+    default = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'reach_cycles_synthetic.mot')
+    ap = argparse.ArgumentParser(description='Writes a SYNTHETIC sample motion of the bundled astronaut (no person '
+                                             'was recorded) as an OpenSim .mot file, byte-for-byte reproducible.')
+    ap.add_argument('output', nargs='?', default=default,
+                    help='the .mot file to write (default: reach_cycles_synthetic.mot beside this script)')
+    out = ap.parse_args().output
+    if out.startswith('-'):
+        ap.error(f'the output file name {out!r} starts with "-"')
     frames = int(round(DURATION_S * RATE_HZ)) + 1
     lines = ['Coordinates', 'version=1', f'nRows={frames}', f'nColumns={len(COORDINATES) + 1}', 'inDegrees=yes',
              'SYNTHETIC sample motion (no person was recorded): models/samples/make_reach_motion.py.',

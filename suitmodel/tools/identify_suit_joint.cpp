@@ -6,6 +6,7 @@
 #include "emusim/foundation/OutputFolder.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/PythonScripts.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/humanmodel/UrdfDescription.h"
@@ -24,12 +25,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
 
 namespace {
 
@@ -140,26 +138,10 @@ std::string replayText(const emusim::DynamometerRecording& rec, const emusim::Re
   return s;
 }
 
-// plot_identification.py: the source tree's suitmodel/tools, or share/emusim when installed.
-std::string plotScript() {
-  const fs::path models(emusim::modelsDirectory());
-  for (const fs::path& p : {models.parent_path() / "suitmodel" / "tools" / "plot_identification.py",
-                            models.parent_path() / "plot_identification.py"})
-    if (fs::exists(p)) return p.string();
-  throw emusim::Error("plot_identification.py not found beside " + models.string() + " (use --no-figure to skip the figure)");
-}
-
+// Runs plot_identification.py (beside this program) on the output folder.
 void drawFigure(const std::string& folder, const std::string& joint) {
-  const std::string python = "/usr/bin/python3", script = plotScript();
-  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
-                          const_cast<char*>(folder.c_str()), const_cast<char*>(joint.c_str()), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw emusim::Error("cannot start " + python + " for the figure (use --no-figure to skip it)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw emusim::Error("the figure script failed (" + script + "); nothing written (use --no-figure to skip the figure)");
+  emusim::runPythonScript(emusim::scriptBesideProgram("plot_identification.py"), {folder, joint},
+                          "nothing written (use --no-figure to skip the figure)");
 }
 
 emusim::IdentificationOptions identificationOptions(std::map<std::string, std::string>& opt) {

@@ -41,7 +41,7 @@ const char* kUsage =
     "       emusim_sweep --breakpoints FILE --output DIR [--resolution R] [--jobs N | --engine slurm ...]\n"
     "                    break points of the payload study's findings: FILE's scan: rows as a sweep into DIR, then\n"
     "                    rounds of bisection (DIR/rounds/<k>/, one sweep each) to R (default 1/16 of the multiplier);\n"
-    "                    DIR/breakpoints.csv, breakpoints.md (plot: sweep/tools/plot_breakpoints.py DIR); rerunning\n"
+    "                    DIR/breakpoints.csv, breakpoints.md (plot: plot_breakpoints.py DIR, beside this program); rerunning\n"
     "                    the same command continues from the finished rounds (e.g. after slurm --no-wait)\n"
     "  --sweep FILE   a sweep file (models/sweeps/*.csv), or the name of a shipped one (spartan_workspace_map)\n"
     "  --plugin LIB   load a plugin's task types first (repeatable; also EMUSIM_PLUGIN_PATH, a ':'-separated list of\n"
@@ -270,7 +270,7 @@ int runBreakPoints(const Arguments& a) {
   std::printf("break points: %d rounds, %zu task runs (%zu failed), resolution %g; wrote %s/breakpoints.csv, "
               "breakpoints_ranges.csv, breakpoints.md (%.1f s)\n", r.rounds, r.runs, r.failedRuns, a.resolution, a.output.c_str(),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  std::printf("figure: python3 sweep/tools/plot_breakpoints.py %s\n", a.output.c_str());
+  std::printf("figure: plot_breakpoints.py %s (the script lies beside emusim_sweep)\n", a.output.c_str());
   return someFailed ? kSomeRunsNotOk : 0;
 }
 

@@ -9,6 +9,7 @@
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/PythonScripts.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
@@ -20,8 +21,6 @@
 #include "emusim/tasks/TaskPluginLoader.h"
 #include "emusim/tasks/TaskTypeRegistry.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -136,26 +135,9 @@ std::string taskPath(const std::string& task) {
   return emusim::modelFile("tasks/" + task + ".csv");
 }
 
-// plot_task.py beside the models: the source tree's tasks/tools, or share/emusim when installed.
-std::string plotScript() {
-  const fs::path models(emusim::modelsDirectory());
-  for (const fs::path& p : {models.parent_path() / "tasks" / "tools" / "plot_task.py", models.parent_path() / "plot_task.py"})
-    if (fs::exists(p)) return p.string();
-  throw emusim::Error("plot_task.py not found beside " + models.string() + " (use --no-figures to skip the figures)");
-}
-
-// Runs the figures script on the output folder; its error line is passed on.
+// Runs plot_task.py (beside this program) on the output folder; its error line is passed on.
 void drawFigures(const std::string& folder) {
-  const std::string python = "/usr/bin/python3", script = plotScript();
-  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
-                          const_cast<char*>(folder.c_str()), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw emusim::Error("cannot start " + python + " for the figures (use --no-figures to skip them)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw emusim::Error("the figures script failed (" + script + "); nothing written (use --no-figures to skip the figures)");
+  emusim::runPythonScript(emusim::scriptBesideProgram("plot_task.py"), {folder}, "nothing written (use --no-figures to skip the figures)");
 }
 
 // Per condition and coordinate: the work of the net joint torque and of its active and passive

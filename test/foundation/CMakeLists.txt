@@ -43,4 +43,17 @@ add_test(NAME foundation.every_test_has_a_time_limit
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_time_limits.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR}/test)
 
+# One Python: the scripts in bin/ and the figure steps use the configured interpreter even when
+# another python3 comes first on the PATH; every script answers --help and writes nothing.
+add_test(NAME foundation.scripts_run_with_the_configured_python
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_python_test.sh ${PROJECT_BINARY_DIR}/bin ${EMUSIM_PYTHON} ${PROJECT_SOURCE_DIR})
+add_test(NAME foundation.every_script_answers_help
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts_help_test.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
+# The install right after the Quick start, in a fresh copy of the source: a plain cmake --install
+# refuses (nothing copied) and quickstart.sh install builds what is missing and installs.
+add_test(NAME foundation.install_after_quickstart_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_after_quickstart_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(foundation.install_after_quickstart_run PROPERTIES LABELS long)
+
 emusim_time_limits_here()
