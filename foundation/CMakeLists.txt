@@ -4,11 +4,14 @@
 # installed models folder relative to the library's own file (relocatable install).
 emusim_add_library(foundation
   SOURCES
+    src/ConsoleTable.cpp
     src/CsvTable.cpp
     src/FileChecksum.cpp
     src/FileOutput.cpp
     src/FolderLock.cpp
     src/OutputFolder.cpp
+    src/QuantityTable.cpp
+    src/Progress.cpp
     src/ModelFiles.cpp
     src/NumberFormat.cpp
     src/StorageTable.cpp

@@ -30,6 +30,7 @@ set_tests_properties(foundation.install_tree_consumer_builds_and_runs
 
 # The one models-folder lookup: its order in the build tree (the installed case is above).
 emusim_add_test(foundation_tests SOURCES model_files_test.cpp output_folder_test.cpp text_tables_last_line_test.cpp
+  console_table_test.cpp progress_test.cpp
   DEPENDS emusim::foundation emusim::suitmodel emusim::humanmodel)
 
 # Every ```cpp block of README.md is a snippet file of test/consumer/snippets, verbatim.
