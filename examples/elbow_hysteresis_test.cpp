@@ -200,7 +200,7 @@ int run(int argc, char** argv) {
     if (!traceOutside.empty()) std::remove(traceOutside.c_str());
     throw;
   }
-  std::cout << "wrote " << tracePath << ", " << dir << "/everett_surface.csv, " << dir << "/interface_t60.csv\n";
+  for (const std::string& f : {tracePath, dir + "/everett_surface.csv", dir + "/interface_t60.csv"}) std::cout << "wrote: " << f << "\n";
   return 0;
 }
 

@@ -9,12 +9,14 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/Progress.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/spartan/SensitivityStudy.h"
 #include "emusim/spartan/StudyReport.h"
 #include "emusim/spartan/StudyBreakPoints.h"
+#include "emusim/spartan/StudyConsoleSummary.h"
 #include "emusim/spartan/StudyStarts.h"
 
 #include <fcntl.h>
@@ -255,16 +257,18 @@ int run(int argc, char** argv) {
       jobList.push_back({options.back().makeTask(), options.back()});
     }
   const auto phase0 = std::chrono::steady_clock::now();
+  emusim::Progress progress("spartan_payload", jobList.size(), "conditions", emusim::Progress::onStderr());
   std::vector<emusim::TaskRun> runs =
       emusim::runTasks(jobList, jobs, replay, [&](std::size_t k, const emusim::TaskRun& run) {
         const emusim::TaskResult& r = run.result;
-        std::printf("  %-11s %-20s done: scene %.2f s (%d equilibrium iterations), %d integrator steps, simulation %.2f s, "
+        progress.whilePrinting([&] { std::printf("  %-11s %-20s done: scene %.2f s (%d equilibrium iterations), %d integrator steps, simulation %.2f s, "
                     "inverse dynamics %.2f s%s\n",
                     (k < conditions.size() ? mainStart : otherStart).c_str(), conditions[k % conditions.size()].c_str(), r.sceneWall_s, r.equilibriumIterations, r.integratorSteps, r.simulationWall_s,
                     r.inverseDynamicsWall_s,
                     replay ? (", replay " + std::to_string(run.replayWall_s).substr(0, 4) + " s").c_str() : "");
-        std::fflush(stdout);
-      });
+        std::fflush(stdout); });
+      }, &progress);
+  progress.finish();
   const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase0).count();
   std::vector<emusim::ConditionOutcome> outcomes, otherOutcomes;
   std::vector<emusim::JointSummary> summary;
@@ -295,7 +299,8 @@ int run(int argc, char** argv) {
     std::cout << "sensitivity: " << emusim::standardSensitivityVariants().size() << " variants x 4 conditions on " << jobs
               << " thread(s)...\n";
     std::fflush(stdout);
-    sens = std::make_unique<emusim::SensitivitySummary>(emusim::runSensitivityStudy(base, jobs));
+    const emusim::Progress::Options sensitivityProgress = emusim::Progress::onStderr();
+    sens = std::make_unique<emusim::SensitivitySummary>(emusim::runSensitivityStudy(base, jobs, 0.3, &sensitivityProgress));
     std::printf("sensitivity: %.1f s wall\n", sens->wall_s);
   }
 
@@ -369,12 +374,8 @@ int run(int argc, char** argv) {
                         "/figures.log");
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
-  std::printf("\n%-10s %-9s %-9s %10s %10s %10s %12s %12s %10s\n", "lower", "suit", "joint", "work_J", "pos_J", "neg_J",
-              "max_tau_Nm", "min_tau_Nm", "final_deg");
-  for (const emusim::JointSummary& j : summary)
-    std::printf("%-10s %-9s %-9s %10.4f %10.4f %10.4f %12.4f %12.4f %10.2f\n", j.lowerBody.c_str(), j.suit.c_str(),
-                j.joint.c_str(), j.work.work_J, j.work.positiveWork_J, j.work.negativeWork_J, j.maxTorque_Nm, j.minTorque_Nm,
-                j.finalAngle_deg);
+  // The summary for people (ConsoleTable's rounding), from the summary.csv just written.
+  std::cout << "\n" << emusim::studyConsoleSummary((target / "summary.csv").string()).text() << std::flush;
   std::printf("\nchecks: ");
   for (const emusim::ConditionOutcome& o : outcomes) {
     std::printf("%s %s: payload %.4f m, hand error %.2e mm", o.lowerBody.c_str(), o.suit.c_str(), o.payloadDisplacement_m,
@@ -386,8 +387,12 @@ int run(int argc, char** argv) {
               simulation_s, id_s, replay_s);
   std::printf("wall: the %zu runs (%zu conditions x 2 starts) on %d thread(s) %.2f s, figures %.2f s, total %.2f s\n",
               runs.size(), conditions.size(), std::min<int>(jobs, static_cast<int>(runs.size())), phase_s, figures_s, total_s);
-  std::cout << "wrote " << dir << "/summary.csv, checks.csv, report.md" << (sens ? ", sensitivity.csv" : "")
-            << (figures ? ", figures/" : "") << "\n";
+  std::cout << "\n";
+  for (const char* f : {"summary.csv", "checks.csv", "report.md", "suit_major_loops.csv"})
+    std::cout << "wrote: " << (target / f).string() << "\n";
+  if (sens)
+    for (const char* f : {"sensitivity.csv", "sensitivity_findings.csv"}) std::cout << "wrote: " << (target / f).string() << "\n";
+  if (figures) std::cout << "wrote: " << (target / "figures").string() << "/\n";
   return 0;
 }
 

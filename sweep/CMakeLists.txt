@@ -15,6 +15,7 @@ emusim_add_library(sweep
     src/SweepPrepare.cpp
     src/SweepRunFolder.cpp
     src/SweepRunner.cpp
+    src/SweepSummary.cpp
     src/SweepText.cpp
     src/SlurmEngine.cpp
   DEPENDS emusim::tasks)

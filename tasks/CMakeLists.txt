@@ -28,6 +28,7 @@ emusim_add_library(tasks
     src/SceneFinalize.cpp
     src/ShippedTaskTypes.cpp
     src/StaticEquilibrium.cpp
+    src/SuitCostSummary.cpp
     src/SuitJointAlongMotion.cpp
     src/TabulatedJointTorques.cpp
     src/TaskBatch.cpp
@@ -38,6 +39,7 @@ emusim_add_library(tasks
     src/TaskOptions.cpp
     src/TaskPluginLoader.cpp
     src/TaskRunner.cpp
+    src/TaskSummary.cpp
     src/TaskTypeRegistry.cpp
     src/TaskWork.cpp
     src/UnitDirection.cpp

@@ -59,6 +59,7 @@ set(EMUSIM_TIME_LIMITS
   "examples.emusim_task_handwheel|103|420"
   "examples.spartan_payload_same_numbers_as_before_the_framework|6.7|30"
   "examples.inverse_dynamics_suit_cost_of_a_task_motion|5.0|30"
+  "examples.console_summaries_equal_their_csvs|11|45"
   "examples.suit_cost_worked_example|1.5|30"
   # sweep
   "sweep.local_engine_resume_failures_hooks|18|80"

@@ -75,7 +75,7 @@ int run(int argc, char** argv) {
   // The reel's tension and work from the task's own parameters (the file as the type read it).
   const tether_reel::TetherReelTask reel(tether_reel::parametersOf(emusim::checkedTaskFile(taskFile)), def.task->name());
   std::string summary = "condition,coordinate,work_J,max_torque_Nm,min_torque_Nm,peak_torque_Nm\n";
-  std::string reelCsv = "condition,paid_out_m,tension_start_N,tension_end_N,reel_work_J,environment_work_J,joint_work_J,"
+  std::string reelCsv = "condition,paid_out_m,tension_start_N,tension_end_N,reel_work_J,environment_work_J,joint_energy_net_J,"
                         "energy_residual_J,verdict\n";
   for (const emusim::TaskRun& run : runs) {
     const emusim::TaskResult& r = run.result;
@@ -93,7 +93,7 @@ int run(int argc, char** argv) {
     bool valid = true;
     for (const emusim::ValidityCheck& c : r.validity) valid = valid && c.pass();
     reelCsv += r.condition + cell(paidOut) + cell(reel.tension_N(0)) + cell(reel.tension_N(paidOut)) + cell(reel.reelWork_J()) +
-               cell(e.environmentWork_J) + cell(e.jointWork_J) + cell(e.residual_J) + (valid ? ",valid\n" : ",invalid\n");
+               cell(e.environmentWork_J) + cell(e.jointEnergyNet_J) + cell(e.residual_J) + (valid ? ",valid\n" : ",invalid\n");
   }
   std::filesystem::create_directories(output);
   write(std::filesystem::path(output) / "summary.csv", summary);

@@ -74,6 +74,16 @@ struct SplineDerivatives {
                   "); give _speed and _acceleration columns or more frames");
     if (!(span > 0) || !std::isfinite(span))
       throw Error(source + ": the time span " + std::to_string(span) + " s cannot be differentiated over");
+    // A coordinate that does not move (every value the same, e.g. a joint the motion holds) has
+    // derivatives 0 by construction; the fitted spline's would be rounding noise (1e-16 rad/s),
+    // which the work and the suit's cost would report as 1e-15 J where they are 0.
+    if (std::all_of(values.begin(), values.begin() + frames, [&](double v) { return v == values.front(); })) {
+      for (int r = 0; r < frames; ++r) {
+        d1(r, col) = order1 == 0 ? values.front() : 0.0;
+        if (d2) (*d2)(r, col) = order2 == 0 ? values.front() : 0.0;
+      }
+      return;
+    }
     SimTK::Vector y(frames);
     for (int r = 0; r < frames; ++r) y[r] = values[static_cast<std::size_t>(r)];
     SimTK::SplineFitter<SimTK::Real> fitter =

@@ -9,6 +9,7 @@ emusim_add_library(spartan
     src/SensitivityStudy.cpp
     src/SpartanSweepAnalysis.cpp
     src/StudyBreakPoints.cpp
+    src/StudyConsoleSummary.cpp
     src/StudyFiles.cpp
     src/StudyReport.cpp
     src/StudyReportMarkdown.cpp

@@ -144,6 +144,7 @@ int run(int argc, char** argv) {
   }
   // The first line names the writer: an existing --output without it is not overwritten.
   emusim::writeFileAtomically(opt["--output"], std::string("# ") + kSignature + "\n" + out);
+  std::cout << "wrote: " << opt["--output"] << "\n";
   return 0;
 }
 

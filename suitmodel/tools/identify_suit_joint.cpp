@@ -4,6 +4,7 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/QuantityTable.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/ToolMain.h"
@@ -272,16 +273,16 @@ int run(int argc, char** argv) {
                                                                     report.reversalCurveFile, out.stagingFolder().string());
   if (!opt.count("--no-figure")) drawFigure(out.stagingFolder().string(), joint);
   out.commit();
-  std::cout << joint << ": " << report.modelSummary() << "\n"
-            << "  reversals " << id.legs().reversalCount() << ", reversal curves used "
-            << id.legs().count(emusim::LegKind::ReversalCurve) << "\n"
-            << "  replay error: RMS " << report.replay.rms_Nm << " N m, max " << report.replay.max_Nm << " N m\n"
-            << "  Preisach triangle: " << 100 * id.coverage().measuredFraction << " % measured, "
-            << 100 * id.coverage().interpolatedFraction << " % interpolated, " << 100 * id.coverage().extrapolatedFraction
-            << " % extrapolated\n"
-            << "  written to " << opt["--output"] << "/\n"
+  // The summary for people (ConsoleTable's rounding), from the report.csv just written.
+  std::cout << joint << ": " << report.modelSummary() << "\n\n"
+            << emusim::quantityTable(opt["--output"] + "/report.csv",
+                                     {"samples", "reversals", "reversal_curves_used", "power_law_exponent", "loop_area_J",
+                                      "replay_rms_error_Nm", "replay_max_error_Nm", "triangle_measured_fraction",
+                                      "triangle_interpolated_fraction", "triangle_extrapolated_fraction"}).text()
+            << "\n"
             << (suitWritten ? "  suit file with this joint: " + opt["--output"] + "/suit.csv (inverse_dynamics --suit-joints)\n"
                             : "  no suit.csv: '" + joint + "' is no joint of " + suitFile + "\n");
+  std::cout << "wrote: " << opt["--output"] << "/\n";
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include "emusim/sweep/SweepRunFolder.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -120,7 +121,11 @@ RunFolderCheck verifyRunFolder(const std::string& dir, const SweepManifest& m, c
       v >> name >> text;
       if (values >= m.parameters.size() || name != m.parameters[values])
         return damaged("DONE's values are not the manifest's parameters (" + printable(line) + ")");
-      if (text != shortNumberText(run.values[values]))
+      // The value, not its text: a folder written before the shortest-text rule (200 as "2e+02") still matches.
+      const char* first = text.c_str();
+      char* stop = nullptr;
+      const double read = std::strtod(first, &stop);
+      if (text.empty() || *stop != '\0' || read != run.values[values])
         return damaged("DONE says " + name + " = " + printable(text) + ", the manifest " + shortNumberText(run.values[values]) +
                        " (the folder is another run's)");
       ++values;

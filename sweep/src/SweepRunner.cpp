@@ -102,7 +102,7 @@ std::string conditionKey(const SweepManifest& m, const SweepRun& run, const std:
 
 SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
                            const std::function<void(const std::string&, const std::string&)>& onRun,
-                           const SweepRunAnalyses& analyses) {
+                           const SweepRunAnalyses& analyses, const Progress::Options* progressOptions) {
   const auto t0 = std::chrono::steady_clock::now();
   const SweepManifest m = SweepManifest::read(dir);
   if (first > last || last >= m.runs.size())
@@ -160,6 +160,8 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
   for (std::size_t a = 0; a < analyses.size(); ++a)
     if (applies[a]) applying.push_back(analyses[a].get());
   stats.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::unique_ptr<Progress> progress;
+  if (progressOptions && !jobs.empty()) progress = std::make_unique<Progress>("emusim_sweep", jobs.size(), "simulations", *progressOptions);
   std::string writeError;  // a folder that cannot be written stops the sweep (after the pool)
   const auto finish = [&](std::size_t pendingIndex) {
     PendingRun& p = pending[pendingIndex];
@@ -183,7 +185,10 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
     }
     ++stats.ran;
     stats.failed += check.state == RunFolderCheck::State::Failed;
-    if (onRun) onRun(run.id, check.name());
+    if (onRun) {
+      if (progress) progress->whilePrinting([&] { onRun(run.id, check.name()); });
+      else onRun(run.id, check.name());
+    }
   };
   runTaskJobs(
       jobs, threads, false,
@@ -204,7 +209,8 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
         }
         for (const auto& [run, condition] : targetsOf[j]) finish(run);
       },
-      false);
+      false, progress.get());
+  if (progress) progress->finish();
   if (!writeError.empty()) throw Error(writeError);
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;

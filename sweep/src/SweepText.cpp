@@ -1,8 +1,10 @@
 #include "emusim/sweep/SweepText.h"
 
 #include "emusim/foundation/Error.h"
+#include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/TextFile.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,12 +14,13 @@
 namespace emusim {
 
 std::string shortNumberText(double value) {
+  // std::to_chars without a format is the shortest text that reads back as exactly `value`,
+  // fixed or scientific, whichever is shorter: 200 -> "200", 1240 -> "1240", 0.002 -> "0.002",
+  // 1e-07 -> "1e-07" (%.Ng would write 200 as "2e+02").
   char b[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(b, sizeof b, "%.*g", digits, value);
-    if (std::strtod(b, nullptr) == value) break;
-  }
-  return b;
+  const std::to_chars_result r = std::to_chars(b, b + sizeof b, value);
+  if (r.ec != std::errc()) return formatFullPrecision(value);
+  return std::string(b, r.ptr);
 }
 
 std::string csvField(const std::string& text) {

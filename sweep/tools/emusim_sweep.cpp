@@ -15,6 +15,7 @@
 #include "emusim/sweep/SweepLock.h"
 #include "emusim/sweep/SweepManifest.h"
 #include "emusim/sweep/SweepRunner.h"
+#include "emusim/sweep/SweepSummary.h"
 #include "emusim/tasks/TaskPluginLoader.h"
 
 #include <algorithm>
@@ -167,10 +168,11 @@ std::string sweepPath(const std::string& s) {
 
 void runRange(const std::string& dir, std::size_t first, std::size_t last, int jobs) {
   std::size_t done = 0;
+  const emusim::Progress::Options progress = emusim::Progress::onStderr(30);  // a Slurm log: a line every 30 s
   const emusim::SweepRunStats s = emusim::runSweepRuns(dir, first, last, jobs, [&](const std::string& id, const std::string& status) {
     std::printf("  %s %s (%zu)\n", id.c_str(), status.c_str(), ++done);
     std::fflush(stdout);
-  }, analyses());
+  }, analyses(), &progress);
   for (const auto& [id, reason] : s.damaged) std::printf("  run %s was damaged (%s): redone\n", id.c_str(), reason.c_str());
   for (const std::string& id : s.busy) std::printf("  run %s is being done by another process: skipped\n", id.c_str());
   std::printf("runs %zu-%zu: %zu skipped (complete), %zu ran, %zu of them failed", first, last, s.skipped, s.ran, s.failed);
@@ -195,6 +197,8 @@ int collect(const std::string& dir, std::size_t* notDone = nullptr) {
   std::printf("collected %zu runs (%zu ok, %zu failed, %zu missing, %zu damaged) into %s/sweep.csv in %.3f s\n", s.runs, s.ok,
               s.failed, s.missing, s.damaged, dir.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (notDone) *notDone = s.missing + s.damaged;
+  // The summary for people (ConsoleTable's rounding); sweep.csv holds the full-precision numbers.
+  std::cout << "\n" << emusim::sweepSummaryTable(dir + "/sweep.csv").text() << "\nwrote: " << dir << "/sweep.csv\n" << std::flush;
   if (s.ok == s.runs) return 0;
   std::fflush(stdout);
   if (s.missing + s.damaged == 0)

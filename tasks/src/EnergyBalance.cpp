@@ -16,12 +16,12 @@ EnergyBalance calcEnergyBalance(const TaskResult& r) {
   };
   for (std::size_t f = 1; f < n; ++f) {
     const double dt = r.time_s[f] - r.time_s[f - 1];
-    e.jointWork_J += 0.5 * dt * (jointPower(f) + jointPower(f - 1));
+    e.jointEnergyNet_J += 0.5 * dt * (jointPower(f) + jointPower(f - 1));
     e.environmentWork_J += 0.5 * dt * (r.environmentPower_W[f] + r.environmentPower_W[f - 1]);
   }
   e.kineticEnergyChange_J = r.kineticEnergy_J.back() - r.kineticEnergy_J.front();
   e.suitWork_J = r.suitWork_J.empty() ? 0.0 : r.suitWork_J.back() - r.suitWork_J.front();
-  e.residual_J = e.jointWork_J - (e.kineticEnergyChange_J + e.suitWork_J - e.environmentWork_J);
+  e.residual_J = e.jointEnergyNet_J - (e.kineticEnergyChange_J + e.suitWork_J - e.environmentWork_J);
   return e;
 }
 

@@ -27,14 +27,16 @@ std::vector<std::size_t> jobOrder(const std::vector<TaskJob>& jobs, bool longest
   return order;
 }
 
-TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building) {
+TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building, Progress* progress, std::size_t k) {
   std::unique_ptr<TaskRunner> runner;
   {
     const std::lock_guard<std::mutex> lock(building);
     runner = std::make_unique<TaskRunner>(*job.task, job.options);
   }
   TaskRun run;
-  run.result = runner->run();
+  const double runShare = replay ? 0.8 : 1.0;  // the replay, a second simulation, takes the rest
+  run.result = runner->run(progress ? std::function<void(double)>([&](double f) { progress->itemProgress(k, runShare * f); })
+                                    : std::function<void(double)>());
   if (replay) {
     const auto t0 = std::chrono::steady_clock::now();
     const TaskRunner::ReplayCheck check = runner->replayCheck(run.result);
@@ -49,7 +51,8 @@ TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building) {
 
 void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
                  const std::function<void(std::size_t, TaskRun&)>& onDone,
-                 const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst) {
+                 const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst,
+                 Progress* progress) {
   if (threads < 1) throw Error("task runs: jobs must be >= 1");
   const std::size_t n = jobs.size();
   const std::vector<std::size_t> order = jobOrder(jobs, longestFirst);
@@ -60,7 +63,7 @@ void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
       const std::size_t k = order[i];
       std::string failure;
       try {
-        TaskRun run = runOne(jobs[k], replay, building);
+        TaskRun run = runOne(jobs[k], replay, building, progress, k);
         const std::lock_guard<std::mutex> lock(reporting);
         if (onDone) onDone(k, run);
       } catch (const std::exception& e) {
@@ -72,6 +75,7 @@ void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
         const std::lock_guard<std::mutex> lock(reporting);
         onFailed(k, failure);
       }
+      if (progress) progress->itemDone(k);
     }
   };
   std::vector<std::thread> pool;
@@ -80,7 +84,7 @@ void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
 }
 
 std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, bool replay,
-                              const std::function<void(std::size_t, const TaskRun&)>& onDone) {
+                              const std::function<void(std::size_t, const TaskRun&)>& onDone, Progress* progress) {
   std::vector<TaskRun> runs(jobs.size());
   std::vector<std::string> failures(jobs.size());
   runTaskJobs(
@@ -89,7 +93,7 @@ std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, boo
         runs[k] = std::move(run);
         if (onDone) onDone(k, runs[k]);
       },
-      [&](std::size_t k, const std::string& message) { failures[k] = message; });
+      [&](std::size_t k, const std::string& message) { failures[k] = message; }, true, progress);
   for (const std::string& f : failures)
     if (!f.empty()) throw Error(f);
   return runs;

@@ -9,6 +9,7 @@
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/Progress.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
@@ -18,6 +19,7 @@
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
 #include "emusim/tasks/TaskPluginLoader.h"
+#include "emusim/tasks/TaskSummary.h"
 #include "emusim/tasks/TaskTypeRegistry.h"
 
 #include <spawn.h>
@@ -194,14 +196,14 @@ double maxOf(const std::vector<double>& v) {
 
 std::string checksCsv(const std::vector<emusim::TaskRun>& runs) {
   std::string s = std::string("condition,drive,drive_unit,drive_final,drive_target,max_grasp_error_m,max_constraint_error,"
-                  "max_unactuated_residual,joint_work_J,kinetic_energy_change_J,suit_work_J,environment_work_J,"
+                  "max_unactuated_residual,joint_energy_net_J,kinetic_energy_change_J,suit_work_J,environment_work_J,"
                   "energy_residual_J,replay_max_angle_error_deg,replay_max_drive_error,") +
                   emusim::validityCsvHeader() + "\n";
   for (const emusim::TaskRun& run : runs) {
     const emusim::TaskResult& r = run.result;
     const emusim::EnergyBalance e = emusim::calcEnergyBalance(r);
     const double values[] = {r.driveProgress.back(), r.driveTarget, maxOf(r.graspError_m), maxOf(r.constraintError),
-                             maxOf(r.unactuatedResidual), e.jointWork_J, e.kineticEnergyChange_J, e.suitWork_J,
+                             maxOf(r.unactuatedResidual), e.jointEnergyNet_J, e.kineticEnergyChange_J, e.suitWork_J,
                              e.environmentWork_J, e.residual_J, run.replayMaxAngleError_deg, run.replayMaxDriveError};
     s += r.condition + "," + r.driveName + "," + r.driveUnit;
     for (double v : values) {
@@ -259,12 +261,15 @@ int run(int argc, char** argv) {
   std::cout << "task " << def.task->name() << " (" << def.type << ", " << def.file << "): " << conditions.size()
             << " condition(s) on " << a.jobs << " thread(s)\n";
   std::vector<emusim::TaskRun> runs;
+  emusim::Progress progress("emusim_task", jobs.size(), "conditions", emusim::Progress::onStderr());
   try {
     runs = emusim::runTasks(jobs, a.jobs, a.replay, [&](std::size_t k, const emusim::TaskRun& r) {
-      std::printf("  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n", conditions[k].c_str(),
-                  r.result.integratorSteps, r.result.simulationWall_s, r.result.inverseDynamicsWall_s);
-      std::fflush(stdout);
-    });
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-20s done: %d integrator steps, simulation %.2f s, inverse dynamics %.2f s\n",
+                    conditions[k].c_str(), r.result.integratorSteps, r.result.simulationWall_s, r.result.inverseDynamicsWall_s);
+      progress.print(std::cout, line);
+    }, &progress);
+    progress.finish();
   } catch (const emusim::Error& e) {
     throw emusim::Error(def.file + ": " + e.what());  // e.g. an unreachable target: name the task file
   }
@@ -277,7 +282,11 @@ int run(int argc, char** argv) {
   emusim::writeFileAtomically(out.path("checks.csv"), checks);
   if (a.figures) drawFigures(out.stagingFolder().string());
   out.commit();
-  std::cout << "wrote " << out.target().string() << "/summary.csv, checks.csv and one folder per condition\n" << checks;
+  // The summary for people (ConsoleTable's rounding); the CSVs hold the full-precision numbers.
+  std::cout << "\n" << emusim::conditionSummaryTable(emusim::summarizeConditions(runs)).text() << "\n";
+  for (const char* f : {"summary.csv", "checks.csv"}) std::cout << "wrote: " << (out.target() / f).string() << "\n";
+  for (const emusim::TaskRun& r : runs) std::cout << "wrote: " << (out.target() / r.result.condition).string() << "/\n";
+  if (a.figures) std::cout << "wrote: " << (out.target() / "figures").string() << "/\n";
   return 0;
 }
 

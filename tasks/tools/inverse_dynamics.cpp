@@ -8,6 +8,7 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
+#include "emusim/foundation/Progress.h"
 #include "emusim/foundation/StorageTable.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
@@ -16,6 +17,7 @@
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/MotionInverseDynamics.h"
+#include "emusim/tasks/SuitCostSummary.h"
 
 #include <cmath>
 #include <cstdio>
@@ -175,11 +177,18 @@ constexpr double kLoopClosureTolerance = 1e-3;
 // simulation's (observed 1e-7 on the Spartan task's motion) and below a real mismatch.
 constexpr double kLoopClosureSpeedTolerance = 1e-2;
 
-// Progress on stderr for a long motion: every MotionInverseDynamics::kProgressFrames frames.
+// Progress on stderr for a long motion (over 20000 frames; MotionInverseDynamics reports every
+// kProgressFrames): Progress.h's updating line on a terminal, a line every 10 s in a log.
 std::function<void(std::size_t, std::size_t)> progressPrinter(const std::string& what) {
-  return [what](std::size_t done, std::size_t frames) {
+  auto progress = std::make_shared<std::unique_ptr<emusim::Progress>>();
+  return [what, progress](std::size_t done, std::size_t frames) {
     if (frames <= 20000) return;
-    std::fprintf(stderr, "inverse_dynamics: %s: %zu of %zu frames (%.0f %%)\n", what.c_str(), done, frames, 100.0 * done / frames);
+    if (!*progress) *progress = std::make_unique<emusim::Progress>("inverse_dynamics " + what, 1, "motions", emusim::Progress::onStderr());
+    (*progress)->itemProgress(0, static_cast<double>(done) / static_cast<double>(frames));
+    if (done == frames) {
+      (*progress)->finish();  // the last line
+      progress->reset();
+    }
   };
 }
 
@@ -257,7 +266,7 @@ std::string summaryCsv(const emusim::HumanModel& model, const emusim::Coordinate
   std::string s =
       "# What the suit costs for this motion, per coordinate (written by emusim inverse_dynamics). work: integral |tau*qdot| dt (thesis eq. 4.2), "
       "net_work: integral tau*qdot dt; tau the net moment (N m) without the suit (no EMU mass, no suit torques) and "
-      "with it; suit_cost = suited - unsuited. suit_work: the work done on the suit joint on this coordinate (J). "
+      "with it; suit_cost = suited - unsuited. suit_work: the work done on the suit joint on this coordinate (J; 0 where no suit joint acts). "
       "With --passive the moments are the active (muscle) moments, net minus the passive law's torque, and passive_work "
       "is integral |tau_passive*qdot| dt of the passive law along the motion (J; the same suited and unsuited); "
       "without it there is no passive law: active = net, passive_work = 0.\n"
@@ -272,12 +281,11 @@ std::string summaryCsv(const emusim::HumanModel& model, const emusim::Coordinate
       s += "," + formatFullPrecision(v[k]);
       total[k] += v[k];
     }
-    s += ",";
+    double suitWork = 0;  // a coordinate without a suit joint: the suit takes no work through it (0, not blank)
     for (std::size_t j = 0; j < suited.suit.size(); ++j)
-      if (suited.suitCoordinate[j] == c) {
-        s += formatFullPrecision(suited.suit[j].work_J.back());
-        totalSuit += suited.suit[j].work_J.back();
-      }
+      if (suited.suitCoordinate[j] == c) suitWork += suited.suit[j].work_J.back();
+    totalSuit += suitWork;
+    s += "," + formatFullPrecision(suitWork);
     std::vector<double> passive, speed;
     for (std::size_t f = 0; f < traj.time_s.size(); ++f) {
       passive.push_back(suited.passive[f][c]);
@@ -322,6 +330,11 @@ int run(int argc, char** argv) {
     if (a.suit) std::remove(a.summary.c_str());
     throw;
   }
+  // The summary for people (ConsoleTable's rounding); the files hold the full-precision numbers.
+  if (a.suit)
+    std::cout << emusim::suitCostTable(a.summary).text() << "\n  (coordinates with at least 1 % of the suited work, and the "
+              << "total; every coordinate in the file)\n\nwrote: " << a.summary << "\n";
+  std::cout << "wrote: " << a.output << "\n";
   return 0;
 }
 

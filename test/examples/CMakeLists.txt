@@ -73,6 +73,15 @@ endif()
 
 # The README's worked example: identify a suit joint from the shipped dynamometer sample, then
 # the suit's cost of the shipped sample motion with it.
+# The console summaries of emusim_task and inverse_dynamics against the CSVs they wrote (the
+# rounding rule of ConsoleTable.h), the progress lines off a terminal, and the suit cost's zeros.
+if(TARGET emusim_task AND TARGET inverse_dynamics)
+  add_test(NAME examples.console_summaries_equal_their_csvs
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_summary_test.sh $<TARGET_FILE:emusim_task>
+            $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/console_summary)
+endif()
+
 if(TARGET identify_suit_joint AND TARGET inverse_dynamics)
   add_test(NAME examples.suit_cost_worked_example
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suit_cost_worked_example_test.sh $<TARGET_FILE:identify_suit_joint>

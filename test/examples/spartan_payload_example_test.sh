@@ -8,7 +8,11 @@ rm -rf "$dir"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-"$example" --output "$dir/study" --replay || fail "the study exited non-zero"
+mkdir -p "$dir"
+"$example" --output "$dir/study" --replay > "$dir/study.out" || fail "the study exited non-zero"
+cat "$dir/study.out"
+# The console summary equals summary.csv by ConsoleTable's rule (check_console_summary.py).
+/usr/bin/python3 "$(dirname "$0")/check_console_summary.py" spartan "$dir/study.out" "$dir/study" || fail "console summary"
 for f in summary.csv checks.csv report.md; do [[ -s "$dir/study/$f" ]] || fail "$f missing"; done
 [[ "$(head -1 "$dir/study/summary.csv")" == \
    "start,lower_body,suit,joint,work_J,active_work_J,passive_work_J,suit_work_J,positive_work_J,negative_work_J,max_torque_Nm,min_torque_Nm,final_angle_deg" ]] ||

@@ -78,7 +78,7 @@ def compare_runs(task_dir, direct_dir, conditions, strength_csv):
                       if cc == c and co.startswith("r_") and any(j in co for j in ("shoulder", "elbow", "wrist", "forearm"))),
                      reverse=True)
         print(f"{c}: tension {float(r['tension_start_N']):.4g} -> {float(r['tension_end_N']):.4g} N, reel work "
-              f"{expected:.6g} J, environment work {environment:.6g} J, joint work {float(r['joint_work_J']):.6g} J, "
+              f"{expected:.6g} J, environment work {environment:.6g} J, net joint energy {float(r['joint_energy_net_J']):.6g} J, "
               f"energy residual {float(r['energy_residual_J']):.3g} J; right arm peak |tau|: "
               + ", ".join(f"{co} {t:.3g} N m" for t, co in arm))
     print("agree: work and peak torque per condition and coordinate equal; physics checks passed")

@@ -28,6 +28,10 @@ grep -q "8 measured reversal curves" "$dir/stdout" || fail "stdout: $(cat "$dir/
 [[ $(grep -c '^[rl]_elbow,.*,elbow_major_loop.csv,.*,elbow_reversal_curves.csv$' "$dir/elbow/suit.csv") == 2 ]] || fail "suit.csv: elbow rows"
 for f in shoulder.csv knee.csv ankle.csv; do cmp -s "$dir/elbow/$f" "$src/models/emu/$f" || fail "suit.csv: $f not a copy of the shipped loop"; done
 grep -q "suit file with this joint: .*/suit.csv" "$dir/stdout" || fail "stdout does not name suit.csv"
+# The console summary equals report.csv by ConsoleTable's rule (check_console_summary.py).
+cat "$dir/stdout"
+/usr/bin/python3 "$src/test/examples/check_console_summary.py" quantities "$dir/stdout" "$dir/elbow/report.csv" ||
+  fail "console summary against report.csv"
 value() { awk -F, -v q="$1" '$1 == q { print $2 }' "$2"; }
 # Replayed on its own data the model's error is the noise: sigma 0.15 N m within 10 % (see
 # identification_test.cpp for the reason of the bound).

@@ -1,6 +1,7 @@
 # emusim::sweep: sweep-file expansion and rejection (Catch2), the reach agreement of the workspace
 # map's grid, and the tool end to end (shell: engines, resume after a kill, failed runs, hooks).
-emusim_add_test(sweep_tests SOURCES sweep_plan_test.cpp sweep_reach_test.cpp sweep_run_analysis_test.cpp DEPENDS emusim::sweep)
+emusim_add_test(sweep_tests SOURCES sweep_plan_test.cpp sweep_reach_test.cpp sweep_run_analysis_test.cpp sweep_text_test.cpp
+  DEPENDS emusim::sweep)
 emusim_add_test(sweep_slurm_script_tests SOURCES slurm_script_test.cpp DEPENDS emusim::sweep)
 
 add_test(NAME sweep.local_engine_resume_failures_hooks

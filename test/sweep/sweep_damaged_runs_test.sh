@@ -34,7 +34,7 @@ grid:path_duration,2,s,test: a short path
 CSV
 expect 0 "$work/ref.log" "$sweep" --sweep "$work/small.csv" --output "$work/ref" --jobs 2
 grep -q "collected 3 runs (3 ok, 0 failed, 0 missing, 0 damaged)" "$work/ref.log" || fail "ref: $(cat "$work/ref.log")"
-grep -q "^run r0001$" "$work/ref/runs/r0001/DONE" && grep -q "^value payload_mass 1.2e+03$" "$work/ref/runs/r0001/DONE"
+grep -q "^run r0001$" "$work/ref/runs/r0001/DONE" && grep -q "^value payload_mass 1200$" "$work/ref/runs/r0001/DONE"
 grep -q "^file [0-9]* [0-9a-f]\{16\} summary.csv$" "$work/ref/runs/r0001/DONE"
 grep -q "^file [0-9]* [0-9a-f]\{16\} rigid_unsuited/coordinates.mot$" "$work/ref/runs/r0001/DONE"
 
@@ -48,7 +48,7 @@ damage() {
   grep -q "^  run r0001 damaged: $reason" "$d.collect.log" || fail "$name: $(cat "$d.collect.log")"
   grep -q "(2 ok, 0 failed, 0 missing, 1 damaged)" "$d.collect.log" || fail "$name: $(cat "$d.collect.log")"
   grep -q "^1 of 3 runs are not ok (0 failed, 0 missing, 1 damaged): see $d/sweep.csv$" "$d.collect.log" || fail "$name: $(cat "$d.collect.log")"
-  grep -q "^r0001,1.2e+03,2,rigid_unsuited,damaged,\"\\?$reason" "$d/sweep.csv" || fail "$name: sweep.csv: $(grep r0001 "$d/sweep.csv")"
+  grep -q "^r0001,1200,2,rigid_unsuited,damaged,\"\\?$reason" "$d/sweep.csv" || fail "$name: sweep.csv: $(grep r0001 "$d/sweep.csv")"
   expect 0 "$d.resume.log" "$sweep" --sweep "$work/small.csv" --output "$d" --jobs 2
   grep -q "run r0001 was damaged ($reason" "$d.resume.log" || fail "$name resume: $(cat "$d.resume.log")"
   grep -q "2 skipped (complete), 1 ran, 0 of them failed" "$d.resume.log" || fail "$name resume: $(cat "$d.resume.log")"

@@ -10,7 +10,8 @@
 #  5. a changed sweep file in an existing folder is an error;
 #  6. the exit status: 3 when the sweep completed with failed runs (the unreachable grasps), with
 #     the count on stderr; --runs exits 0 with failed runs; --collect 3 with missing ones;
-#  7. the Slurm engine's pending list (a stand-in sbatch): only the runs that are not complete.
+#  7. the Slurm engine's pending list (a stand-in sbatch): only the runs that are not complete;
+#  8. the console summary against sweep.csv, and the progress's last line.
 # Usage: sweep_engine_test.sh EMUSIM_SWEEP EMUSIM_TASK WORK_DIR
 set -euo pipefail
 sweep=$1 task=$2 work=$3
@@ -40,6 +41,10 @@ grep -q "^2 of 6 runs failed: see $work/j2/sweep.csv$" "$work/j2.log"
 cmp "$work/j1/sweep.csv" "$work/j2/sweep.csv"
 cmp "$work/j1/headline.csv" "$work/j2/headline.csv"
 grep -q "0 skipped (complete), 6 ran, 2 of them failed" "$work/j2.log"
+# The console summary equals sweep.csv by ConsoleTable's rule (the failed runs not in the work
+# and torque columns); the progress, off a terminal, ends with every simulation done.
+/usr/bin/python3 "$(dirname "$0")/../examples/check_console_summary.py" sweep "$work/j2.log" "$work/j2"
+grep -q "^emusim_sweep: \([0-9]*\)/\1 simulations, 100 %" "$work/j2.log"
 test "$(folders "$work/j2")" = 6
 
 # 1. each complete run equals emusim_task on its task file

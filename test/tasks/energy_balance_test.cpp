@@ -42,7 +42,7 @@ TEST_CASE("Energy balance: every term is the hand-computed trapezoid") {
   const EnergyBalance e = calcEnergyBalance(threeFrames());
   // Joint power sum_i tau_i u_i per frame: 2*1 - 1*2 = 0; 4*0.5 + 3*(-2) = -4; 1*(-1) + 0.5*4 = 1.
   // Joint work: 0.5 * 0.5 * (0 - 4) + 0.5 * 1 * (-4 + 1) = -1 - 1.5 = -2.5 J.
-  CHECK(e.jointWork_J == joules(-2.5));
+  CHECK(e.jointEnergyNet_J == joules(-2.5));
   // Environment: 0.5 * 0.5 * (-2 + 1) + 0.5 * 1 * (1 + 3) = -0.25 + 2 = 1.75 J.
   CHECK(e.environmentWork_J == joules(1.75));
   // Kinetic energy and suit work: last minus first frame (the middle frames do not count).
@@ -61,7 +61,7 @@ TEST_CASE("Energy balance: a suit that absorbs all the joint work balances it ex
   r.environmentPower_W = {0.0, 0.0, 0.0};     // no gravity or environment work
   r.suitWork_J = {10.0, 11.5, 15.5};          // the suit takes all 5.5 J
   const EnergyBalance e = calcEnergyBalance(r);
-  CHECK(e.jointWork_J == joules(5.5));
+  CHECK(e.jointEnergyNet_J == joules(5.5));
   CHECK(e.kineticEnergyChange_J == joules(0.0));
   CHECK(e.environmentWork_J == joules(0.0));
   CHECK(e.suitWork_J == joules(5.5));

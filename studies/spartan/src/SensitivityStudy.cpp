@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace emusim {
 namespace {
@@ -92,7 +93,8 @@ std::vector<std::pair<std::string, double>> headlineFigures(const std::vector<Co
   return h;
 }
 
-SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs, double fraction) {
+SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs, double fraction,
+                                       const Progress::Options* progressOptions) {
   const auto t0 = std::chrono::steady_clock::now();
   SensitivitySummary summary;
   summary.fraction = fraction;
@@ -115,7 +117,10 @@ SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs,
     }
   std::vector<TaskJob> jobList;
   for (const PayloadTaskOptions& o : toRun) jobList.push_back({o.makeTask(), o});
-  const std::vector<TaskRun> runs = runTasks(jobList, jobs);
+  std::unique_ptr<Progress> progress;
+  if (progressOptions) progress = std::make_unique<Progress>("sensitivity", jobList.size(), "task runs", *progressOptions);
+  const std::vector<TaskRun> runs = runTasks(jobList, jobs, false, {}, progress.get());
+  if (progress) progress->finish();
   summary.runCount = runs.size();
   for (std::size_t v = 0; v < variants.size(); ++v) {
     auto results = std::make_shared<std::vector<TaskResult>>();

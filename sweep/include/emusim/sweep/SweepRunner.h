@@ -10,6 +10,7 @@
 // lines) and scaling values, where an unsuited condition ignores the suit-only parameters
 // (SweepParameter::suitOnly). So a suit-only change's unsuited conditions are the baseline's run
 // when both are in the range (a Slurm task with one run per task reuses nothing).
+#include "emusim/foundation/Progress.h"
 #include "emusim/sweep/SweepRunAnalysis.h"
 
 #include <cstddef>
@@ -34,9 +35,11 @@ struct SweepRunStats {
 // `onRun(id, marker line)` (may be empty) is called, serialized, as each run's folder is written.
 // `analyses`: the studies plugged in (SweepRunAnalysis.h); each run folder gets the files of those
 // that apply to every run done here. Throws emusim::Error for a folder that is not prepared or a
-// range outside its runs.
+// range outside its runs. progress (none by default): a Progress.h reporter with these options
+// over the simulations to do ("emusim_sweep: 12/196 simulations, ..."); onRun's output does not
+// break its terminal line.
 SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
                            const std::function<void(const std::string&, const std::string&)>& onRun = {},
-                           const SweepRunAnalyses& analyses = {});
+                           const SweepRunAnalyses& analyses = {}, const Progress::Options* progress = nullptr);
 
 }  // namespace emusim

@@ -5,7 +5,7 @@
 
 namespace emusim {
 
-// The shortest text that reads back as exactly `value` (%.1g ... %.17g).
+// The shortest text that reads back as exactly `value` (std::to_chars): 200 is "200", 1240 "1240".
 std::string shortNumberText(double value);
 // A CSV field, quoted if it holds a comma, a quote or a line break.
 std::string csvField(const std::string& text);

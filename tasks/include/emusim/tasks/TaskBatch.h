@@ -7,6 +7,8 @@
 #include "emusim/tasks/TaskOptions.h"
 #include "emusim/tasks/TaskResult.h"
 
+#include "emusim/foundation/Progress.h"
+
 #include <functional>
 #include <memory>
 #include <vector>
@@ -27,17 +29,21 @@ struct TaskRun {
 
 // jobs >= 1 threads. replay: also run each job's ID -> FD round trip. onDone(index, run) is
 // called (serialized) as each job finishes. Throws emusim::Error with the first failure (by
-// input order) after every job has stopped.
+// input order) after every job has stopped. progress (none by default): job k is its item k,
+// advanced as its simulation and inverse dynamics go (TaskRunner::run's fraction; with replay
+// that is the first 80 %) and done when the job ends, finished or failed.
 std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, bool replay = false,
-                              const std::function<void(std::size_t, const TaskRun&)>& onDone = {});
+                              const std::function<void(std::size_t, const TaskRun&)>& onDone = {},
+                              Progress* progress = nullptr);
 
 // The pool under runTasks, for callers that record failures instead of stopping (a sweep): it
 // keeps no results and throws for no job. onDone(index, run) receives each finished job's run
 // (it may move from it) and onFailed(index, one-line message) each job that threw (onDone
 // throwing counts as the job's failure); both serialized. longestFirst: as runTasks; false runs
-// the jobs in input order (a sweep finishes its runs one after another).
+// the jobs in input order (a sweep finishes its runs one after another). progress: as runTasks.
 void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
                  const std::function<void(std::size_t, TaskRun&)>& onDone,
-                 const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst = true);
+                 const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst = true,
+                 Progress* progress = nullptr);
 
 }  // namespace emusim

@@ -14,6 +14,7 @@
 // thesis's code: the ankle suit torque's sign as printed, and the other possible shoulder angle
 // mapping (models/emu/suit.csv). Not varied: the passive stops, the reversal-curve family's
 // exponent, the segment inertias.
+#include "emusim/foundation/Progress.h"
 #include "emusim/tasks/PayloadTaskOptions.h"
 #include "emusim/spartan/StudyReport.h"
 
@@ -62,7 +63,9 @@ struct SensitivitySummary {
 };
 
 // Runs every variant's four conditions on `jobs` threads (one pool for all).
-SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs, double fraction = 0.3);
+// progress (none by default): a Progress.h reporter with these options over the task runs.
+SensitivitySummary runSensitivityStudy(const PayloadTaskOptions& base, int jobs, double fraction = 0.3,
+                                       const Progress::Options* progress = nullptr);
 
 enum class Robustness { Robust, Fragile, NotReproduced };
 // `flips` (may be null) receives the variants under which the finding's verdict differs from the
