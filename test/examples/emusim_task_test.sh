@@ -64,7 +64,10 @@ bad() {  # expected-message-fragment, then the file's body
   local expect=$1 file="$work/bad.csv"
   printf '%s' "$2" > "$file"
   if "$tool" --task "$file" --output "$work/bad_out" > /dev/null 2> "$work/bad.err"; then echo "accepted: $2"; exit 1; fi
-  test "$(wc -l < "$work/bad.err")" -eq 1 || { cat "$work/bad.err"; exit 1; }
+  # One error line; off a terminal a run that fails late may first have written its progress
+  # lines (Progress.h: "emusim_task: 1/4 conditions, ..." every 10 s), which are not errors.
+  grep -v '^emusim_task: [0-9]*/[0-9]* conditions, ' "$work/bad.err" > "$work/bad.errors" || true
+  test "$(wc -l < "$work/bad.errors")" -eq 1 || { cat "$work/bad.err"; exit 1; }
   grep -qF -- "$expect" "$work/bad.err" || { echo "expected '$expect', got: $(cat "$work/bad.err")"; exit 1; }
   test ! -e "$work/bad_out"
 }
