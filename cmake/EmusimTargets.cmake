@@ -28,14 +28,20 @@ function(emusim_use_simbody target)
   target_compile_options(${target} PUBLIC -UNDEBUG)
 endfunction()
 
-# emusim_add_library(<name> SOURCES ... [DEPENDS ...] [SIMBODY])
-# Creates the shared library emusim_<name>, alias emusim::<name>, with headers in
-# <folder>/include. Shared, every one: a plugin (TaskPluginLoader.h) must register its task types
+# emusim_add_library(<name> SOURCES ... [DEPENDS ...] [SIMBODY] [TARGET <target>])
+# Creates the shared library libemusim_<name>.so, alias emusim::<name> (installed as that too),
+# with headers in <folder>/include. Its CMake target is emusim_<name>, or <target> where a
+# program carries that name (a program's target is named as the program, so that
+# `cmake --build build --target emusim_sweep` builds the program emusim_sweep: the sweep
+# library's target is emusim_sweep_lib). Shared, every one: a plugin (TaskPluginLoader.h) must register its task types
 # in the one registry the program uses, which a static copy inside the plugin would not be; and
 # foundation locates the installed models folder relative to its own file.
 function(emusim_add_library name)
-  cmake_parse_arguments(ARG "SIMBODY;SHARED" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMBODY;SHARED" "TARGET" "SOURCES;DEPENDS" ${ARGN})
   set(target emusim_${name})
+  if(ARG_TARGET)
+    set(target ${ARG_TARGET})
+  endif()
   add_library(${target} SHARED ${ARG_SOURCES})
   set_target_properties(${target} PROPERTIES
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -60,7 +66,8 @@ function(emusim_add_library name)
   set(EMUSIM_LIBRARY_TARGETS ${EMUSIM_LIBRARY_TARGETS} ${target} CACHE INTERNAL "")
 endfunction()
 
-# emusim_add_tool(<name> SOURCES ... DEPENDS ...): a command-line program in build/bin, installed.
+# emusim_add_tool(<name> SOURCES ... DEPENDS ...): the command-line program <name> in build/bin,
+# installed; its target is <name> too.
 function(emusim_add_tool name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

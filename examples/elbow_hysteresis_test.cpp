@@ -7,6 +7,7 @@
 //   everett_surface.csv    alpha_deg,beta_deg,everett_Nm on a 1-degree grid
 //   interface_t60.csv      the turning points of the history at t = 60 s (interface I(t))
 // Plot them with examples/plot_elbow_hysteresis.py (Figures 4.1 and 4.2).
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/FileOutput.h"
@@ -74,26 +75,19 @@ std::vector<Leg> thesisMotion() {
 int run(int argc, char** argv) {
   std::string dir = "elbow_hysteresis_test_output", tracePath;
   emusim::SurfaceOptions surface;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw emusim::UsageError{a + " needs a value"};
-      return argv[++i];
-    };
-    if (a == "--output-dir") dir = value();
-    else if (a == "--output") tracePath = value();
-    else if (a == "--smooth") surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
-    else if (a == "--help" || a == "-h") {
-      std::cout << "usage: elbow_hysteresis_test [--output-dir DIR] [--output TRACE.csv] [--smooth]\n"
-                   "Thesis section 4.1: the suited elbow driven through 35 -> 74 -> 45 -> 90 -> 35 deg in\n"
-                   "Simbody. Writes DIR/everett_surface.csv, DIR/interface_t60.csv and the trace\n"
-                   "(time_s,angle_deg,torque_Nm; default DIR/elbow_trace.csv, or TRACE.csv with --output).\n"
-                   "DIR is written whole and replaced only if elbow_hysteresis_test wrote it and nothing in it\n"
-                   "changed since; a TRACE.csv outside DIR must not exist yet.\n"
-                   "  --smooth   C1 Everett cells instead of the thesis's bilinear ones\n";
-      return 0;
-    } else throw emusim::UsageError{"unknown option '" + emusim::printable(a) + "'"};
-  }
+  auto app = emusim::makeCommandLine(
+      "elbow_hysteresis_test",
+      "elbow_hysteresis_test: thesis section 4.1, the suited elbow driven through 35 -> 74 -> 45 -> 90 -> 35 deg in Simbody",
+      "Writes DIR/everett_surface.csv, DIR/interface_t60.csv and the trace (time_s,angle_deg,torque_Nm;\n"
+      "DIR/elbow_trace.csv, or TRACE.csv with --output). DIR is written whole and replaced only if\n"
+      "elbow_hysteresis_test wrote it and nothing in it changed since; a TRACE.csv outside DIR must not\n"
+      "exist yet.\n");
+  bool smooth = false;
+  app->add_option("--output-dir", dir, "the folder to write")->type_name("DIR")->capture_default_str();
+  app->add_option("--output", tracePath, "the trace")->type_name("TRACE.csv")->default_str("DIR/elbow_trace.csv");
+  app->add_flag("--smooth", smooth, "C1 Everett cells instead of the thesis's bilinear ones");
+  if (const auto exitNow = emusim::parseCommandLine(*app, argc, argv)) return *exitNow;  // --help, --version
+  if (smooth) surface.interpolation = emusim::SurfaceInterpolation::SmoothMonotone;
   const std::string loopFile = emusim::majorLoopFileForJoint("elbow");
   const auto model = std::make_shared<const emusim::PreisachModel>(
       emusim::PreisachModel::fromMajorLoopFile(loopFile, {}, surface));

@@ -4,6 +4,7 @@
 //   summary.csv, checks.csv, report.md (thesis Tables 4.1-4.3 side by side with ours),
 //   <lower>_<suit>/coordinates.mot, inverse_dynamics.sto, cumulative_work.csv, stick_points.csv,
 //   figures/*.png (via examples/plot_spartan_payload.py, Figures 4.3-4.10).
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/FileOutput.h"
@@ -40,42 +41,17 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: spartan_payload --output DIR [--conditions LIST] [--interval SECONDS] [--hold S] [--jobs N] [--replay]\n"
-    "                       [--thesis-start] [--sensitivity] [--strength FILE] [--split-minimises active|net]\n"
-    "                       [--passive-joints FILE|thesis-axes] [--breakpoints BPDIR] [--no-figures]\n"
-    "\n"
-    "Runs the Spartan payload translation task (thesis sections 3.3.2 and 4.2) for each condition from\n"
-    "both starts (the static equilibrium, and the thesis's posture as it is) and writes DIR/summary.csv\n"
-    "(both starts: column start; net, active, passive and suit work), DIR/checks.csv, DIR/report.md,\n"
-    "one folder per condition of the main start (coordinates.mot in degrees, inverse_dynamics.sto,\n"
+const char* kWhat = "spartan_payload: the thesis's Spartan payload study (sections 3.3.2, 4.2), every condition from "
+                    "both starts, with the thesis's tables beside ours";
+const char* kNotes =
+    "Runs the Spartan payload translation task for each condition from both starts (the static\n"
+    "equilibrium, and the thesis's posture as it is) and writes DIR/summary.csv (both starts: column\n"
+    "start; net, active, passive and suit work), DIR/checks.csv, DIR/report.md, one folder per\n"
+    "condition of the main start (coordinates.mot in degrees, inverse_dynamics.sto,\n"
     "cumulative_work.csv, stick_points.csv) and the same of the other start in DIR/<start>_start/,\n"
     "DIR/suit_major_loops.csv and DIR/figures/*.png. The study is built in a staging folder beside DIR\n"
     "and moved into place only when complete; an existing DIR is replaced only if spartan_payload wrote\n"
-    "it and nothing in it has changed since.\n"
-    "  --conditions LIST  comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,\n"
-    "                     compliant_suited (default: all four)\n"
-    "  --interval S       recording interval in seconds, at most 0.01 (default 0.01)\n"
-    "  --jobs N           conditions run on N threads (default: the number of cores)\n"
-    "  --hold S           hold the payload still for S seconds before the pull (default 0, as the thesis)\n"
-    "  --thesis-start     make the thesis's start (its posture as it is: the body relaxes) the main one,\n"
-    "                     whose condition folders, figures and tables lead (default: the static equilibrium)\n"
-    "  --strength FILE    weight the split of the loads by joint strength, 1/tau_max^2 ('shipped':\n"
-    "                     models/astronaut/joint_strength.csv); default equal weights\n"
-    "  --split-minimises  active (default: the active torques, net minus passive) or net (the net torques,\n"
-    "                     the rule before issue 20)\n"
-    "  --passive-joints   another passive-joint file; 'thesis-axes': models/astronaut/passive_joints_thesis_axes.xml,\n"
-    "                     no passive stiffness or damping on shoulder and wrist flexion, as the thesis's code\n"
-    "  --sensitivity      also rerun the four conditions with every estimated parameter group at -/+30 %\n"
-    "                     (and the ankle suit sign flipped; plus diagnostic variants: the thesis's start,\n"
-    "                     suit loops off): DIR/sensitivity.csv, sensitivity_findings.csv and a robustness\n"
-    "                     mark per finding in report.md (needs all four conditions)\n"
-    "  --breakpoints BPDIR  put the break points of every finding (BPDIR from emusim_sweep --breakpoints\n"
-    "                     spartan_breakpoints --output BPDIR) in report.md; their baseline must give this\n"
-    "                     study's verdicts (the same model and options)\n"
-    "  --replay           also run the forward-dynamics round trip of the inverse-dynamics torques\n"
-    "                     (replay_max_angle_error_deg in checks.csv; -1 when not run)\n"
-    "  --no-figures       do not call the plotting script\n";
+    "it and nothing in it has changed since.\n";
 
 using Usage = emusim::UsageError;
 
@@ -158,47 +134,49 @@ int run(int argc, char** argv) {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool replay = false, figures = true, sensitivity = false, thesisStart = false, splitNet = false;
   std::string strength, passiveJoints, breakPointDir;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw Usage{a + " needs a value"};
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--output") dir = value();
-    else if (a == "--conditions") conditions = split(value());
-    else if (a == "--interval") {
-      const std::string v = value();
-      char* end = nullptr;
-      interval = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(interval > 0) || interval > 0.01) throw Usage{"--interval must be a number in (0, 0.01], got '" + v + "'"};
-    } else if (a == "--hold") {
-      const std::string v = value();
-      char* end = nullptr;
-      hold = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(hold >= 0) || !std::isfinite(hold)) throw Usage{"--hold must be a number >= 0, got '" + v + "'"};
-    } else if (a == "--jobs") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 64) throw Usage{"--jobs must be an integer in [1, 64], got '" + v + "'"};
-      jobs = static_cast<int>(n);
-    } else if (a == "--replay") replay = true;
-    else if (a == "--no-figures") figures = false;
-    else if (a == "--sensitivity") sensitivity = true;
-    else if (a == "--thesis-start") thesisStart = true;
-    else if (a == "--strength") strength = value();
-    else if (a == "--passive-joints") passiveJoints = value();
-    else if (a == "--breakpoints") breakPointDir = value();
-    else if (a == "--split-minimises") {
-      const std::string v = value();
-      if (v != "active" && v != "net") throw Usage{"--split-minimises must be 'active' or 'net', got '" + v + "'"};
-      splitNet = v == "net";
-    }
-    else throw Usage{"unknown option '" + a + "'"};
-  }
+  std::string conditionList, splitRule = "active";
+  auto app = emusim::makeCommandLine("spartan_payload", kWhat, kNotes);
+  app->add_option("--output", dir, "the study's folder; required")->type_name("DIR");
+  app->add_option("--conditions", conditionList,
+                  "comma-separated subset of rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited")
+      ->type_name("LIST")->default_str("all four");
+  emusim::addNumber(*app, "--interval", interval, emusim::numberIn(0, 0.01, true), "S", "recording interval, s");
+  emusim::addNumber(*app, "--hold", hold, emusim::atLeast(0), "S",
+                    "hold the payload still for S seconds before the pull, s (0: as the thesis)");
+  emusim::addNumber(*app, "--jobs", jobs, emusim::integerIn(1, 64), "N", "conditions run on N threads", "the number of cores");
+  app->add_flag("--replay", replay,
+                "also run the forward-dynamics round trip of the inverse-dynamics torques (replay_max_angle_error_deg in "
+                "checks.csv; -1 when not run)");
+  app->add_flag("--thesis-start", thesisStart,
+                "make the thesis's start (its posture as it is: the body relaxes) the main one, whose condition folders, "
+                "figures and tables lead (default: the static equilibrium)");
+  app->add_flag("--sensitivity", sensitivity,
+                "also rerun the four conditions with every estimated parameter group at -/+30 % (and the ankle suit sign "
+                "flipped; plus diagnostic variants: the thesis's start, suit loops off): DIR/sensitivity.csv, "
+                "sensitivity_findings.csv and a robustness mark per finding in report.md (needs all four conditions)");
+  app->add_option("--strength", strength,
+                  "weight the split of the loads by joint strength, 1/tau_max^2 ('shipped': "
+                  "models/astronaut/joint_strength.csv)")
+      ->type_name("FILE")->default_str("equal weights");
+  app->add_option("--split-minimises", splitRule,
+                  "active (the active torques, net minus passive) or net (the net torques, the rule before issue 20)")
+      ->type_name("active|net")->capture_default_str();
+  app->add_option("--passive-joints", passiveJoints,
+                  "another passive-joint file; 'thesis-axes': models/astronaut/passive_joints_thesis_axes.xml, no passive "
+                  "stiffness or damping on shoulder and wrist flexion, as the thesis's code")
+      ->type_name("FILE|thesis-axes")->default_str("models/astronaut/passive_joints.xml");
+  app->add_option("--breakpoints", breakPointDir,
+                  "put the break points of every finding (BPDIR from emusim_sweep --breakpoints spartan_breakpoints "
+                  "--output BPDIR) in report.md; their baseline must give this study's verdicts (the same model and options)")
+      ->type_name("BPDIR");
+  bool noFigures = false;
+  app->add_flag("--no-figures", noFigures, "do not call the plotting script");
+  if (const auto exitNow = emusim::parseCommandLine(*app, argc, argv)) return *exitNow;  // --help, --version
+  figures = !noFigures;
+  if (app->count("--conditions")) conditions = split(conditionList);
+  if (splitRule != "active" && splitRule != "net")
+    throw Usage{"--split-minimises must be 'active' or 'net', got '" + splitRule + "'"};
+  splitNet = splitRule == "net";
   if (dir.empty()) throw Usage{"--output DIR is required"};
   if (conditions.empty()) throw Usage{"--conditions is empty"};
   for (std::size_t k = 0; k < conditions.size(); ++k) {

@@ -4,11 +4,13 @@
 # installed models folder relative to the library's own file (relocatable install).
 emusim_add_library(foundation
   SOURCES
+    src/CommandLine.cpp
     src/CsvTable.cpp
     src/FileChecksum.cpp
     src/FileOutput.cpp
     src/FolderLock.cpp
     src/OutputFolder.cpp
+    src/ShippedFiles.cpp
     src/ModelFiles.cpp
     src/NumberFormat.cpp
     src/StorageTable.cpp
@@ -19,6 +21,14 @@ target_compile_definitions(emusim_foundation PRIVATE
   EMUSIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   EMUSIM_LIBDIR_TO_MODELS="${EMUSIM_LIBDIR_TO_MODELS}")
 target_link_libraries(emusim_foundation PRIVATE ${CMAKE_DL_LIBS})
+
+# The programs' command line (CommandLine.h) is CLI11, header-only: Debian's libcli11-dev.
+find_path(EMUSIM_CLI11_INCLUDE_DIR CLI/CLI.hpp)
+if(NOT EMUSIM_CLI11_INCLUDE_DIR)
+  message(FATAL_ERROR "CLI11 (CLI/CLI.hpp) not found: install Debian's package libcli11-dev "
+                      "(cmake/install_packages.sh installs it)")
+endif()
+target_include_directories(emusim_foundation SYSTEM PUBLIC $<BUILD_INTERFACE:${EMUSIM_CLI11_INCLUDE_DIR}>)
 
 # emusim/foundation/Version.h: generated into the build tree, installed beside the other headers.
 set(EMUSIM_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated/include)

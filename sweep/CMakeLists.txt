@@ -17,12 +17,10 @@ emusim_add_library(sweep
     src/SweepRunner.cpp
     src/SweepText.cpp
     src/SlurmEngine.cpp
-  DEPENDS emusim::tasks)
+  DEPENDS emusim::tasks
+  TARGET emusim_sweep_lib)  # the target emusim_sweep is the program; the file is libemusim_sweep.so
 
-# The library target is emusim_sweep (emusim_add_library's naming), so the program's target has
-# another name and only its file is called emusim_sweep.
 # The tool plugs the Spartan study (its findings per run, --breakpoints) into the sweep: it links
 # emusim_spartan (studies/spartan, defined later in the tree; resolved at generation).
-emusim_add_tool(emusim_sweep_tool SOURCES tools/emusim_sweep.cpp DEPENDS emusim::sweep emusim_spartan)
-set_target_properties(emusim_sweep_tool PROPERTIES OUTPUT_NAME emusim_sweep)
+emusim_add_tool(emusim_sweep SOURCES tools/emusim_sweep.cpp DEPENDS emusim::sweep emusim_spartan)
 install(FILES tools/plot_sweep.py tools/plot_breakpoints.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)

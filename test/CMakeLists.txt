@@ -44,9 +44,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/spartan/CMakeLists.txt AND TARGET 
   add_subdirectory(studies/spartan)
 endif()
 # The Slurm engine against a real single-node cluster (needs root and slurm-wlm, munge).
-if(TARGET emusim_sweep_tool)
+if(TARGET emusim_sweep)
   add_subdirectory(slurm)
 endif()
+# Every program's command line (CommandLine.h): --help, --version, the number rules.
+add_subdirectory(tools)
 add_subdirectory(hardening)
 add_subdirectory(fuzz)
 if(EMUSIM_BUILD_BENCHMARKS)

@@ -88,6 +88,17 @@ set(EMUSIM_TIME_LIMITS
   "fuzz.dynamometer: seeds and regression inputs replay cleanly|0.1|30"
   "fuzz.task_file: seeds and regression inputs replay cleanly|0.1|30"
   "bench.preisach_benchmark_runs|0.1|30"
+  # tools: every program's command line (measured times filled in below)
+  "command_line_tests|0.1|30"
+  "tools.emusim_task_command_line|1|30"
+  "tools.inverse_dynamics_command_line|1|30"
+  "tools.emusim_sweep_command_line|1|30"
+  "tools.identify_suit_joint_command_line|1|30"
+  "tools.hysteresis_trace_command_line|1|30"
+  "tools.spartan_payload_command_line|1|30"
+  "tools.elbow_hysteresis_test_command_line|1|30"
+  "tools.mistyped_shipped_name_lists_the_shipped_names|1|30"
+  "tools.emusim_sweep_target_is_the_program|0.1|30"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

@@ -1,5 +1,6 @@
 // hysteresis_trace: runs a suit joint's Preisach model along a recorded angle sequence, or
 // writes its Everett surface on a grid. See --help.
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/CsvTable.h"
@@ -14,63 +15,72 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 
 namespace {
 
 const char* kSignature = "written by emusim hysteresis_trace";
-const char* kUsage =
-    "usage: hysteresis_trace --joint elbow|shoulder|knee|ankle|PATH --input FILE --output FILE\n"
-    "                        [--initial ascending|descending] [model options]\n"
-    "       hysteresis_trace --joint J --everett STEP_DEG --output FILE [model options]\n"
-    "\n"
+const char* kWhat = "hysteresis_trace: runs a suit joint's Preisach model along a recorded angle sequence, or writes "
+                    "its Everett surface on a grid";
+const char* kNotes =
+    "Modes:\n"
+    "  hysteresis_trace --joint elbow|shoulder|knee|ankle|PATH --input FILE --output FILE\n"
+    "                   [--initial ascending|descending] [model options]\n"
+    "  hysteresis_trace --joint J --everett STEP_DEG --output FILE [model options]\n"
     "Trace mode: FILE is a CSV with a column angle_deg (other columns ignored). The output CSV\n"
     "has angle_deg,torque_Nm, one row per input row, in order, at full double precision. The\n"
-    "model starts on the given initial branch (default ascending: came up from the minimum\n"
-    "angle) at the first row's angle; every change of direction is a reversal.\n"
+    "model starts on the given initial branch (ascending: came up from the minimum angle) at the\n"
+    "first row's angle; every change of direction is a reversal.\n"
     "Everett mode: writes alpha_deg,beta_deg,everett_Nm on a STEP_DEG grid over the triangle\n"
     "min <= beta <= alpha <= max (thesis Figure 4.2).\n"
     "Both outputs start with the line '# written by emusim hysteresis_trace'; an existing FILE\n"
     "without it, or FILE equal to an input, is not overwritten.\n"
-    "\n"
-    "Torque: N m, positive when the suit pushes the joint toward smaller angles.\n"
-    "Model options:\n"
-    "  --reversal-curves FILE      measured first-order reversal curves\n"
-    "                              (reversal_angle_deg,angle_deg,torque_Nm) instead of --joint\n"
-    "  --family powerlaw|thesis    reversal curves generated from the major loop (default powerlaw)\n"
-    "  --interpolation bilinear|smooth   Everett cells (default bilinear, as the thesis)\n"
-    "  --node-spacing DEG          Everett node spacing, and for a generated family the spacing of\n"
-    "                              its reversal curves (default 2, the thesis grid; at least\n"
-    "                              range/2000)\n"
-    "  --help                      this text\n";
+    "Torque: N m, positive when the suit pushes the joint toward smaller angles.\n";
 
 using Usage = emusim::UsageError;
 
-double parseNumber(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-    throw Usage{option + " expects a number, got '" + emusim::printable(text) + "'"};
+// A number the command line has checked (CommandLine.h's rules).
+double parseNumber(const std::string& text) {
+  double v = 0;
+  emusim::parseFiniteNumber(text, v);
   return v;
 }
 
+// The options given, by name; exitNow set after --help or --version.
+std::map<std::string, std::string> parseOptions(int argc, char** argv, std::optional<int>& exitNow) {
+  auto app = emusim::makeCommandLine("hysteresis_trace", kWhat, kNotes);
+  std::map<std::string, std::string> given;
+  std::map<std::string, std::string> value;  // bound to CLI11; copied into `given` if given
+  app->add_option("--joint", value["--joint"], "a shipped suit joint (elbow, shoulder, knee, ankle) or a major-loop file")
+      ->type_name("NAME|PATH");
+  app->add_option("--input", value["--input"], "trace mode: the angle sequence (CSV with a column angle_deg)")->type_name("FILE");
+  app->add_option("--output", value["--output"], "the CSV to write; required")->type_name("FILE");
+  app->add_option("--initial", value["--initial"], "trace mode: the branch the model starts on")
+      ->type_name("ascending|descending")->default_str("ascending");
+  emusim::addNumber(*app, "--everett", value["--everett"], emusim::positiveNumber(), "STEP_DEG",
+                    "Everett mode: the grid step, deg");
+  app->add_option("--reversal-curves", value["--reversal-curves"],
+                  "measured first-order reversal curves (reversal_angle_deg,angle_deg,torque_Nm) instead of --joint")
+      ->type_name("FILE");
+  app->add_option("--family", value["--family"], "reversal curves generated from the major loop")
+      ->type_name("powerlaw|thesis")->default_str("powerlaw");
+  app->add_option("--interpolation", value["--interpolation"], "Everett cells (bilinear: as the thesis)")
+      ->type_name("bilinear|smooth")->default_str("bilinear");
+  emusim::addNumber(*app, "--node-spacing", value["--node-spacing"], emusim::positiveNumber(), "DEG",
+                    "Everett node spacing, and for a generated family the spacing of its reversal curves, deg (2: the "
+                    "thesis grid); at least range/2000", "2");
+  if ((exitNow = emusim::parseCommandLine(*app, argc, argv))) return given;
+  for (const auto& [name, v] : value)
+    if (app->count(name)) given[name] = v;
+  return given;
+}
+
 int run(int argc, char** argv) {
-  std::map<std::string, std::string> opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    static const char* known[] = {"--joint", "--input", "--output", "--initial", "--everett",
-                                  "--reversal-curves", "--family", "--interpolation", "--node-spacing"};
-    bool ok = false;
-    for (const char* k : known) ok = ok || a == k;
-    if (!ok) throw Usage{"unknown option '" + emusim::printable(a) + "'"};
-    if (i + 1 >= argc) throw Usage{a + " needs a value"};
-    opt[a] = argv[++i];
-  }
+  std::optional<int> exitNow;
+  std::map<std::string, std::string> opt = parseOptions(argc, argv, exitNow);
+  if (exitNow) return *exitNow;  // --help, --version
   if (!opt.count("--output")) throw Usage{"--output FILE is required"};
   emusim::requireReplaceableFile("--output", opt["--output"], kSignature,
                                  {{"--input", opt.count("--input") ? opt["--input"] : ""},
@@ -93,7 +103,7 @@ int run(int argc, char** argv) {
   }
   if (opt.count("--node-spacing")) {
     // Both grids: nodes finer than the curves would only interpolate linearly between curves.
-    surface.nodeSpacing_deg = parseNumber("--node-spacing", opt["--node-spacing"]);
+    surface.nodeSpacing_deg = parseNumber(opt["--node-spacing"]);
     family.curveSpacing_deg = surface.nodeSpacing_deg;
   }
   emusim::InitialBranch initial = emusim::InitialBranch::Ascending;
@@ -109,8 +119,7 @@ int run(int argc, char** argv) {
 
   std::string out;
   if (opt.count("--everett")) {
-    const double step_deg = parseNumber("--everett", opt["--everett"]);
-    if (!(step_deg > 0)) throw Usage{"--everett STEP_DEG must be > 0"};
+    const double step_deg = parseNumber(opt["--everett"]);
     const emusim::EverettSurface& s = model.surface();
     const double lo = s.minAngle_rad() * emusim::kDegPerRad, hi = s.maxAngle_rad() * emusim::kDegPerRad;
     // Counted in double and checked before any conversion to an integer: a tiny step gives a

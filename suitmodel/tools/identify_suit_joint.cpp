@@ -1,5 +1,6 @@
 // identify_suit_joint: a suit joint's Preisach model identified from a dynamometer recording.
 // See --help and SuitJointIdentification.h for the method.
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/CsvTable.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <spawn.h>
 #include <string>
@@ -36,9 +38,8 @@ namespace {
 namespace fs = std::filesystem;
 using Usage = emusim::UsageError;
 
-const char* kUsage =
-    "usage: identify_suit_joint --data FILE --output DIR [--joint NAME] [options]\n"
-    "\n"
+const char* kWhat = "identify_suit_joint: a suit joint's Preisach model identified from a dynamometer recording";
+const char* kNotes =
     "FILE: dynamometer recording, CSV time_s,angle_deg,torque_Nm (leading '#' lines are its\n"
     "provenance; torque positive when the suit pushes toward smaller angles), any number of\n"
     "flexion-extension cycles, noisy. Writes DIR whole (built beside it, moved into place when\n"
@@ -53,45 +54,34 @@ const char* kUsage =
     "  NAME_identification.png   data vs model, and the Everett surface (matplotlib)\n"
     "  suit.csv                  when NAME is a joint of the suit file (--suit; e.g. elbow): that suit\n"
     "                            with NAME's rows (both sides) on the identified files and copies of its\n"
-    "                            other loops, for inverse_dynamics --suit-joints DIR/suit.csv\n"
-    "\n"
-    "Options:\n"
-    "  --joint NAME               name of the joint in file names and reports (default joint)\n"
-    "  --suit FILE                the suit file DIR/suit.csv is based on (default models/emu/suit.csv)\n"
-    "  --reversal-threshold DEG   a reversal is declared once the angle has come back this far\n"
-    "                             from its running extreme (default 2; above the angle noise)\n"
-    "  --saturation-band DEG      turning points this close to the lowest/highest angle count as\n"
-    "                             saturation (default 1)\n"
-    "  --grid-spacing DEG         grid of the loop, curves and Everett nodes (default 2, as\n"
-    "                             suit.csv's models use)\n"
-    "  --no-figure                do not draw the figure\n"
-    "  --help                     this text\n";
+    "                            other loops, for inverse_dynamics --suit-joints DIR/suit.csv\n";
 
-double parseNumber(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || !(v > 0))
-    throw Usage{option + " expects a number > 0, got '" + emusim::printable(text) + "'"};
-  return v;
-}
-
-std::map<std::string, std::string> parseOptions(int argc, char** argv) {
-  std::map<std::string, std::string> opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h" || a == "--no-figure") {
-      opt[a] = "1";
-      continue;
-    }
-    static const char* known[] = {"--data", "--output", "--joint", "--suit", "--reversal-threshold", "--saturation-band",
-                                  "--grid-spacing"};
-    bool ok = false;
-    for (const char* k : known) ok = ok || a == k;
-    if (!ok) throw Usage{"unknown option '" + emusim::printable(a) + "'"};
-    if (i + 1 >= argc) throw Usage{a + " needs a value"};
-    opt[a] = argv[++i];
-  }
-  return opt;
+// The string options given (by name) and the numbers into `numbers`; exitNow set after --help
+// or --version.
+std::map<std::string, std::string> parseOptions(int argc, char** argv, std::optional<int>& exitNow,
+                                                emusim::IdentificationOptions& numbers) {
+  auto app = emusim::makeCommandLine("identify_suit_joint", kWhat, kNotes);
+  std::map<std::string, std::string> text;
+  std::string data, output, joint = "joint", suit;
+  bool noFigure = false;
+  app->add_option("--data", data, "the dynamometer recording (see below); required")->type_name("FILE");
+  app->add_option("--output", output, "the folder to write (see below); required")->type_name("DIR");
+  app->add_option("--joint", joint, "name of the joint in file names and reports")->type_name("NAME")->capture_default_str();
+  app->add_option("--suit", suit, "the suit file DIR/suit.csv is based on")->type_name("FILE")->default_str("models/emu/suit.csv");
+  emusim::addNumber(*app, "--reversal-threshold", numbers.reversalThreshold_deg, emusim::positiveNumber(), "DEG",
+                    "a reversal is declared once the angle has come back this far from its running extreme, deg "
+                    "(above the angle noise)");
+  emusim::addNumber(*app, "--saturation-band", numbers.saturationBand_deg, emusim::positiveNumber(), "DEG",
+                    "turning points this close to the lowest/highest angle count as saturation, deg");
+  emusim::addNumber(*app, "--grid-spacing", numbers.gridSpacing_deg, emusim::positiveNumber(), "DEG",
+                    "grid of the loop, curves and Everett nodes, deg (2: as suit.csv's models use)");
+  app->add_flag("--no-figure", noFigure, "do not draw the figure");
+  if ((exitNow = emusim::parseCommandLine(*app, argc, argv))) return text;
+  for (const auto& [name, value] : {std::pair<const char*, const std::string&>{"--data", data}, {"--output", output},
+                                    {"--joint", joint}, {"--suit", suit}})
+    if (app->count(name)) text[name] = value;
+  if (noFigure) text["--no-figure"] = "1";
+  return text;
 }
 
 std::string commentBlock(const std::vector<std::string>& lines) {
@@ -162,14 +152,6 @@ void drawFigure(const std::string& folder, const std::string& joint) {
     throw emusim::Error("the figure script failed (" + script + "); nothing written (use --no-figure to skip the figure)");
 }
 
-emusim::IdentificationOptions identificationOptions(std::map<std::string, std::string>& opt) {
-  emusim::IdentificationOptions o;
-  if (opt.count("--reversal-threshold")) o.reversalThreshold_deg = parseNumber("--reversal-threshold", opt["--reversal-threshold"]);
-  if (opt.count("--saturation-band")) o.saturationBand_deg = parseNumber("--saturation-band", opt["--saturation-band"]);
-  if (opt.count("--grid-spacing")) o.gridSpacing_deg = parseNumber("--grid-spacing", opt["--grid-spacing"]);
-  return o;
-}
-
 std::string checkedJointName(const std::string& joint) {
   bool ok = !joint.empty();
   for (char c : joint) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
@@ -229,15 +211,13 @@ void checkAnglesPlausible(const emusim::DynamometerRecording& rec, const std::st
 }
 
 int run(int argc, char** argv) {
-  std::map<std::string, std::string> opt = parseOptions(argc, argv);
-  if (opt.count("--help") || opt.count("-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  std::optional<int> exitNow;
+  emusim::IdentificationOptions options;
+  std::map<std::string, std::string> opt = parseOptions(argc, argv, exitNow, options);
+  if (exitNow) return *exitNow;  // --help, --version
   if (!opt.count("--data")) throw Usage{"--data FILE is required"};
   if (!opt.count("--output")) throw Usage{"--output DIR is required"};
   const std::string joint = checkedJointName(opt.count("--joint") ? opt["--joint"] : "joint");
-  const emusim::IdentificationOptions options = identificationOptions(opt);
   const emusim::DynamometerRecording rec = emusim::DynamometerRecording::readFile(opt["--data"]);
   const std::string suitFile = opt.count("--suit") ? opt["--suit"] : emusim::modelFile("emu/suit.csv");
   checkAnglesPlausible(rec, joint, suitFile);

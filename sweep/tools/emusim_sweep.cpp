@@ -4,8 +4,10 @@
 // --collect; the three steps are also offered one by one for a cluster engine (a job array runs
 // --runs A-B on each node, then --collect). --engine slurm is that: one Slurm job array
 // (SlurmEngine.h) over the runs not yet complete.
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ModelFiles.h"
+#include "emusim/foundation/ShippedFiles.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/spartan/BreakPoints.h"
 #include "emusim/spartan/SpartanSweepAnalysis.h"
@@ -25,37 +27,29 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace {
 
 using emusim::UsageError;
 
-const char* kUsage =
-    "usage: emusim_sweep --sweep FILE --output DIR [--jobs N] [--engine local]   prepare, run every run, collect\n"
-    "       emusim_sweep --sweep FILE --output DIR --engine slurm [--runs-per-task N] [--cpus-per-task N]\n"
-    "                    [--partition P] [--max-running N] [--no-wait]   the same as a Slurm job array (sbatch)\n"
-    "       emusim_sweep --sweep FILE --output DIR --prepare                     validate, expand, write DIR; run nothing\n"
-    "       emusim_sweep --output DIR --runs A-B [--jobs N]                      run runs A..B of a prepared DIR\n"
-    "       emusim_sweep --collect DIR                                           DIR/sweep.csv from the run folders\n"
-    "       emusim_sweep --breakpoints FILE --output DIR [--resolution R] [--jobs N | --engine slurm ...]\n"
-    "                    break points of the payload study's findings: FILE's scan: rows as a sweep into DIR, then\n"
-    "                    rounds of bisection (DIR/rounds/<k>/, one sweep each) to R (default 1/16 of the multiplier);\n"
-    "                    DIR/breakpoints.csv, breakpoints.md (plot: sweep/tools/plot_breakpoints.py DIR); rerunning\n"
-    "                    the same command continues from the finished rounds (e.g. after slurm --no-wait)\n"
-    "  --sweep FILE   a sweep file (models/sweeps/*.csv), or the name of a shipped one (spartan_workspace_map)\n"
-    "  --plugin LIB   load a plugin's task types first (repeatable; also EMUSIM_PLUGIN_PATH, a ':'-separated list of\n"
-    "                 plugin files or folders, and a sweep file's plugin row); every run of every engine loads them\n"
-    "  --output DIR   the sweep folder; rerunning the same sweep skips complete runs and redoes the others\n"
-    "  --jobs N       threads (default: all cores)\n"
-    "  --runs A-B     run indices (0-based, inclusive; a single A is A-A); exit 0 even if runs failed\n"
-    "                 (a Slurm array task's success is that its runs are recorded) and skips a run\n"
-    "                 another process is doing (several --runs share one folder)\n"
-    "  --runs-per-task N  slurm: runs per array task (default 1)\n"
-    "  --cpus-per-task N  slurm: CPUs (and threads) per array task (default 1)\n"
-    "  --no-wait          slurm: return once submitted (then: emusim_sweep --collect DIR)\n"
-    "  --max-running N    slurm: at most N array tasks at once (--array=...%N)\n"
-    "exit status: 0 done, every run ok; 3 done (tables written), but some runs failed, are missing or\n"
+const char* kWhat = "emusim_sweep: runs a sweep file (a base task and what varies) as task runs, one folder each, "
+                    "and collects them into DIR/sweep.csv";
+const char* kModes =
+    "Modes:\n"
+    "  emusim_sweep --sweep FILE --output DIR [--jobs N] [--engine local]   prepare, run every run, collect\n"
+    "  emusim_sweep --sweep FILE --output DIR --engine slurm [--runs-per-task N] [--cpus-per-task N]\n"
+    "               [--partition P] [--max-running N] [--no-wait]   the same as a Slurm job array (sbatch)\n"
+    "  emusim_sweep --sweep FILE --output DIR --prepare                     validate, expand, write DIR; run nothing\n"
+    "  emusim_sweep --output DIR --runs A-B [--jobs N]                      run runs A..B of a prepared DIR\n"
+    "  emusim_sweep --collect DIR                                           DIR/sweep.csv from the run folders\n"
+    "  emusim_sweep --breakpoints FILE --output DIR [--resolution R] [--jobs N | --engine slurm ...]\n"
+    "               break points of the payload study's findings: FILE's scan: rows as a sweep into DIR, then\n"
+    "               rounds of bisection (DIR/rounds/<k>/, one sweep each) to R; DIR/breakpoints.csv,\n"
+    "               breakpoints.md (plot: sweep/tools/plot_breakpoints.py DIR); rerunning the same command\n"
+    "               continues from the finished rounds (e.g. after slurm --no-wait)\n"
+    "Exit status: 0 done, every run ok; 3 done (tables written), but some runs failed, are missing or\n"
     "  damaged (the local engine, slurm with waiting, and --collect; each run's status is in\n"
     "  DIR/sweep.csv); 1 an error (e.g. DIR in use by another emusim_sweep); 2 a usage error.\n"
     "  --prepare, --runs and slurm --no-wait exit 0 when they did their part.\n";
@@ -74,14 +68,6 @@ struct Arguments {
   bool slurmOption = false;  // a slurm-only option was given
   std::vector<std::string> plugins;
 };
-
-int positive(const std::string& option, const std::string& v, long max) {
-  char* end = nullptr;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end || n < 1 || n > max)
-    throw UsageError{option + " must be an integer in [1, " + std::to_string(max) + "], got '" + v + "'"};
-  return static_cast<int>(n);
-}
 
 std::size_t index(const std::string& text) {
   char* end = nullptr;
@@ -114,41 +100,48 @@ void checkModes(const Arguments& a) {
   if (a.engine == "slurm") emusim::validateSlurmOptions(a.slurm);  // before DIR is prepared
 }
 
-Arguments parse(int argc, char** argv) {
+Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
   Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError{f + " needs a value"};
-      return argv[++i];
-    };
-    if (f == "--help" || f == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (f == "--sweep") a.sweep = value();
-    else if (f == "--output") a.output = value();
-    else if (f == "--collect") a.collect = value();
-    else if (f == "--breakpoints") a.breakpoints = value();
-    else if (f == "--resolution") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.resolution = std::strtod(v.c_str(), &end);
-      a.resolutionGiven = true;
-      if (v.empty() || *end || !(a.resolution > 0 && a.resolution <= 1))
-        throw UsageError{"--resolution must be a number in (0, 1], got '" + v + "'"};
-    }
-    else if (f == "--engine") a.engine = value();
-    else if (f == "--plugin") a.plugins.push_back(value());
-    else if (f == "--prepare") a.prepare = true;
-    else if (f == "--runs") parseRuns(a, value());
-    else if (f == "--jobs") a.jobs = positive(f, value(), 64);
-    else if (f == "--runs-per-task") { a.slurm.runsPerTask = static_cast<std::size_t>(positive(f, value(), 100000)); a.slurmOption = true; }
-    else if (f == "--cpus-per-task") { a.slurm.cpusPerTask = positive(f, value(), 64); a.slurmOption = true; }
-    else if (f == "--partition") { a.slurm.partition = value(); a.slurmOption = true; }
-    else if (f == "--no-wait") { a.slurm.wait = false; a.slurmOption = true; }
-    else if (f == "--max-running") { a.slurm.maxRunning = static_cast<std::size_t>(positive(f, value(), 100000)); a.slurmOption = true; }
-    else throw UsageError{"unknown option '" + f + "'"};
-  }
+  auto app = emusim::makeCommandLine("emusim_sweep", kWhat, kModes);
+  std::string runs;
+  bool noWait = false;
+  app->add_option("--sweep", a.sweep, "a sweep file (models/sweeps/*.csv), or the name of a shipped one (spartan_workspace_map)")
+      ->type_name("FILE");
+  app->add_option("--output", a.output, "the sweep folder; rerunning the same sweep skips complete runs and redoes the others")
+      ->type_name("DIR");
+  app->add_option("--collect", a.collect, "write DIR/sweep.csv from the run folders of a prepared DIR")->type_name("DIR");
+  app->add_option("--breakpoints", a.breakpoints,
+                  "break points of the payload study's findings: a break-point file, or a shipped one (spartan_breakpoints)")
+      ->type_name("FILE");
+  emusim::addNumber(*app, "--resolution", a.resolution, emusim::numberIn(0, 1, true), "R",
+                    "with --breakpoints: the bisection's resolution, a fraction of the multiplier");
+  app->add_option("--engine", a.engine, "local (threads of this process) or slurm (one Slurm job array)")
+      ->type_name("local|slurm")->capture_default_str();
+  app->add_option("--plugin", a.plugins,
+                  "load a plugin's task types first (repeatable; also EMUSIM_PLUGIN_PATH, a ':'-separated list of plugin "
+                  "files or folders, and a sweep file's plugin row); every run of every engine loads them")
+      ->type_name("LIB")->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_flag("--prepare", a.prepare, "validate, expand and write DIR; run nothing");
+  app->add_option("--runs", runs,
+                  "run indices (0-based, inclusive; a single A is A-A) of a prepared DIR; exit 0 even if runs failed (a "
+                  "Slurm array task's success is that its runs are recorded); skips a run another process is doing")
+      ->type_name("A-B");
+  emusim::addNumber(*app, "--jobs", a.jobs, emusim::integerIn(1, 64), "N", "threads", "all cores");
+  emusim::addNumber(*app, "--runs-per-task", a.slurm.runsPerTask, emusim::integerIn(1, 100000), "N",
+                    "slurm: runs per array task");
+  emusim::addNumber(*app, "--cpus-per-task", a.slurm.cpusPerTask, emusim::integerIn(1, 64), "N",
+                    "slurm: CPUs (and threads) per array task");
+  app->add_option("--partition", a.slurm.partition, "slurm: the partition ([A-Za-z0-9_.,-])")
+      ->type_name("P")->default_str("the cluster's default");
+  app->add_flag("--no-wait", noWait, "slurm: return once submitted (then: emusim_sweep --collect DIR)");
+  emusim::addNumber(*app, "--max-running", a.slurm.maxRunning, emusim::integerIn(1, 100000), "N",
+                    "slurm: at most N array tasks at once (--array=...%N)", "no limit");
+  if ((exitNow = emusim::parseCommandLine(*app, argc, argv))) return a;
+  a.resolutionGiven = app->count("--resolution") > 0;
+  if (app->count("--runs")) parseRuns(a, runs);
+  a.slurm.wait = !noWait;
+  for (const char* o : {"--runs-per-task", "--cpus-per-task", "--partition", "--no-wait", "--max-running"})
+    a.slurmOption = a.slurmOption || app->count(o) > 0;
   checkModes(a);
   return a;
 }
@@ -160,9 +153,9 @@ const emusim::SweepRunAnalyses& analyses() {
   return a;
 }
 
-std::string sweepPath(const std::string& s) {
-  if (s.find('/') != std::string::npos || s.find(".csv") != std::string::npos) return s;
-  return emusim::modelFile("sweeps/" + s + ".csv");
+// A shipped sweep's name, or a path (`option`: --sweep or --breakpoints, for the error).
+std::string sweepPath(const std::string& s, const std::string& option = "--sweep") {
+  return emusim::shippedFileOrPath(option, s, "sweeps", "sweep");
 }
 
 void runRange(const std::string& dir, std::size_t first, std::size_t last, int jobs) {
@@ -265,7 +258,7 @@ int runBreakPoints(const Arguments& a) {
     std::printf("break points: round %d is not done yet (%zu runs to go); rerun the same command to continue from it\n", k, notDone);
     return false;
   };
-  const emusim::BreakPointResult r = emusim::runBreakPointSearch(sweepPath(a.breakpoints), a.output, a.resolution, round);
+  const emusim::BreakPointResult r = emusim::runBreakPointSearch(sweepPath(a.breakpoints, "--breakpoints"), a.output, a.resolution, round);
   if (!r.complete) return 0;
   std::printf("break points: %d rounds, %zu task runs (%zu failed), resolution %g; wrote %s/breakpoints.csv, "
               "breakpoints_ranges.csv, breakpoints.md (%.1f s)\n", r.rounds, r.runs, r.failedRuns, a.resolution, a.output.c_str(),
@@ -275,7 +268,9 @@ int runBreakPoints(const Arguments& a) {
 }
 
 int run(int argc, char** argv) {
-  const Arguments a = parse(argc, argv);
+  std::optional<int> exitNow;
+  const Arguments a = parse(argc, argv, exitNow);
+  if (exitNow) return *exitNow;  // --help, --version
   emusim::loadTaskPlugins(a.plugins);  // before any sweep or task file is read
   if (!a.collect.empty()) {
     emusim::SweepManifest::read(a.collect);  // "not a prepared sweep folder" before any lock file

@@ -4,11 +4,13 @@
 // and coordinate) and checks.csv (drive, grasps, constraints, residual, energy balance, replay).
 // The output goes through emusim::OutputFolder: built beside DIR, moved into place when complete,
 // and it replaces only a DIR that emusim_task wrote and nobody changed.
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/OutputFolder.h"
+#include "emusim/foundation/ShippedFiles.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/tasks/EnergyBalance.h"
@@ -30,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -38,27 +41,12 @@ namespace {
 namespace fs = std::filesystem;
 using emusim::UsageError;
 
-const char* kUsage =
-    "usage: emusim_task --task FILE --output DIR [--conditions C1,C2,...] [--jobs N] [--interval S] [--replay]\n"
-    "                   [--thesis-start] [--strength FILE] [--split-minimises active|net] [--no-figures]\n"
-    "                   [--plugin LIB]...\n"
-    "       emusim_task --task-types [--plugin LIB]...\n"
-    "  --task FILE        a task file (models/tasks/*.csv), or the name of a shipped one (e.g. handwheel)\n"
-    "  --output DIR       folder to write (created; replaced only if emusim_task wrote it and nothing in it changed)\n"
-    "  --conditions LIST  rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited (default: the file's)\n"
-    "  --jobs N           threads (default: all cores)\n"
-    "  --interval S       recording interval in s, in (0, 0.01] (default 0.01)\n"
-    "  --replay           also run the ID -> FD round trip of every condition (checks.csv)\n"
-    "  --thesis-start     start in the task's initial posture as it is (the thesis's procedure), not in static\n"
-    "                     equilibrium (the default): the body then relaxes under its passive joints\n"
-    "  --strength FILE    weight the inverse-dynamics split by joint strength, 1/tau_max^2 (FILE: coordinate,\n"
-    "                     max_torque_Nm,source; 'shipped' for models/astronaut/joint_strength.csv); default equal weights\n"
-    "  --split-minimises  what the split of the loads between hands and feet minimises: the active torques (net\n"
-    "                     minus passive, default) or the net torques (the rule before issue 20, for comparison)\n"
-    "  --no-figures       do not draw DIR/figures (plot_task.py, matplotlib)\n"
-    "  --plugin LIB       load a plugin's task types first (a shared library built with EMUSIM_TASK_PLUGIN; repeatable;\n"
-    "                     also every plugin of EMUSIM_PLUGIN_PATH, a ':'-separated list of plugin files or folders)\n"
-    "  --task-types       list every task type (shipped and loaded) with its parameters, and exit\n";
+const char* kWhat = "emusim_task: runs a task file under its conditions and writes, per condition, the motion, the "
+                    "inverse-dynamics joint torques and the joint work, and summary.csv and checks.csv";
+const char* kModes =
+    "Modes:\n"
+    "  emusim_task --task FILE --output DIR [options]   run the task\n"
+    "  emusim_task --task-types [--plugin LIB]...       list every task type and exit\n";
 
 struct Arguments {
   std::string task, output;
@@ -82,48 +70,48 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-double number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end) throw UsageError{flag + " needs a number, got '" + v + "'"};
-  return x;
-}
-
-Arguments parse(int argc, char** argv) {
+Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
   Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError{f + " needs a value"};
-      return argv[++i];
-    };
-    if (f == "--help" || f == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (f == "--task") a.task = value();
-    else if (f == "--output") a.output = value();
-    else if (f == "--conditions") {
-      a.conditions = split(value());
-      if (a.conditions.empty()) throw UsageError{"--conditions needs at least one condition"};
-    }
-    else if (f == "--jobs") {
-      const double n = number(f, value());
-      if (!(n >= 1 && n <= 64) || n != std::floor(n)) throw UsageError{"--jobs must be an integer in [1, 64]"};
-      a.jobs = static_cast<int>(n);
-    } else if (f == "--interval") a.interval_s = number(f, value());
-    else if (f == "--replay") a.replay = true;
-    else if (f == "--thesis-start") a.thesisStart = true;
-    else if (f == "--strength") a.strength = value();
-    else if (f == "--split-minimises") {
-      const std::string v = value();
-      if (v != "active" && v != "net") throw UsageError{"--split-minimises must be 'active' or 'net', got '" + v + "'"};
-      a.split = v == "net" ? emusim::TaskOptions::SplitMinimises::NetTorque : emusim::TaskOptions::SplitMinimises::ActiveTorque;
-    }
-    else if (f == "--no-figures") a.figures = false;
-    else if (f == "--plugin") a.plugins.push_back(value());
-    else if (f == "--task-types") a.listTypes = true;
-    else throw UsageError{"unknown option '" + f + "'"};
+  auto app = emusim::makeCommandLine("emusim_task", kWhat, kModes);
+  std::string conditions, splitRule = "active";
+  app->add_option("--task", a.task, "a task file (models/tasks/*.csv), or the name of a shipped one (e.g. handwheel); required")
+      ->type_name("FILE");
+  app->add_option("--output", a.output,
+                  "folder to write (created; replaced only if emusim_task wrote it and nothing in it changed); required")
+      ->type_name("DIR");
+  app->add_option("--conditions", conditions,
+                  "comma-separated: rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited")
+      ->type_name("LIST")->default_str("the task file's");
+  emusim::addNumber(*app, "--jobs", a.jobs, emusim::integerIn(1, 64), "N", "threads", "all cores");
+  emusim::addNumber(*app, "--interval", a.interval_s, emusim::numberIn(0, 0.01, true), "S", "recording interval, s");
+  app->add_flag("--replay", a.replay, "also run the ID -> FD round trip of every condition (checks.csv)");
+  app->add_flag("--thesis-start", a.thesisStart,
+                "start in the task's initial posture as it is (the thesis's procedure), not in static equilibrium "
+                "(the default): the body then relaxes under its passive joints");
+  app->add_option("--strength", a.strength,
+                  "weight the inverse-dynamics split by joint strength, 1/tau_max^2 (FILE: coordinate,max_torque_Nm,source; "
+                  "'shipped' for models/astronaut/joint_strength.csv)")
+      ->type_name("FILE")->default_str("equal weights");
+  app->add_option("--split-minimises", splitRule,
+                  "what the split of the loads between hands and feet minimises: active (the active torques, net minus "
+                  "passive) or net (the net torques, the rule before issue 20, for comparison)")
+      ->type_name("active|net")->capture_default_str();
+  bool noFigures = false;
+  app->add_flag("--no-figures", noFigures, "do not draw DIR/figures (plot_task.py, matplotlib)");
+  app->add_option("--plugin", a.plugins,
+                  "load a plugin's task types first (a shared library built with EMUSIM_TASK_PLUGIN; repeatable; also "
+                  "every plugin of EMUSIM_PLUGIN_PATH, a ':'-separated list of plugin files or folders)")
+      ->type_name("LIB")->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_flag("--task-types", a.listTypes, "list every task type (shipped and loaded) with its parameters, and exit");
+  if ((exitNow = emusim::parseCommandLine(*app, argc, argv))) return a;
+  a.figures = !noFigures;
+  if (app->count("--conditions")) {
+    a.conditions = split(conditions);
+    if (a.conditions.empty()) throw UsageError{"--conditions needs at least one condition"};
   }
+  if (splitRule != "active" && splitRule != "net")
+    throw UsageError{"--split-minimises must be 'active' or 'net', got '" + splitRule + "'"};
+  a.split = splitRule == "net" ? emusim::TaskOptions::SplitMinimises::NetTorque : emusim::TaskOptions::SplitMinimises::ActiveTorque;
   if (a.listTypes) return a;
   if (a.task.empty()) throw UsageError{"--task FILE is required"};
   if (a.output.empty()) throw UsageError{"--output DIR is required"};
@@ -131,10 +119,7 @@ Arguments parse(int argc, char** argv) {
 }
 
 // A shipped task's name, or a path.
-std::string taskPath(const std::string& task) {
-  if (task.find('/') != std::string::npos || task.find(".csv") != std::string::npos) return task;
-  return emusim::modelFile("tasks/" + task + ".csv");
-}
+std::string taskPath(const std::string& task) { return emusim::shippedFileOrPath("--task", task, "tasks", "task"); }
 
 // plot_task.py beside the models: the source tree's tasks/tools, or share/emusim when installed.
 std::string plotScript() {
@@ -229,7 +214,9 @@ void listTaskTypes() {
 }
 
 int run(int argc, char** argv) {
-  const Arguments a = parse(argc, argv);
+  std::optional<int> exitNow;
+  const Arguments a = parse(argc, argv, exitNow);
+  if (exitNow) return *exitNow;  // --help, --version
   emusim::loadTaskPlugins(a.plugins);
   if (a.listTypes) {
     listTaskTypes();

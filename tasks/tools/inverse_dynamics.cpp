@@ -1,9 +1,10 @@
 // inverse_dynamics: the net generalized force at every coordinate of a URDF model for each frame
 // of a recorded motion, and with --suit what the EMU costs in it: the suit's moment, power and
 // work per suit joint, and per coordinate the joint work suited, unsuited and their difference.
-// See kUsage, and the README's "Suit cost of a recorded motion".
+// See --help, and the README's "Suit cost of a recorded motion".
 // Bad input: one "error: ..." line on stderr, exit status 1 (2 for usage errors), and no output
 // file is written.
+#include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/ModelFiles.h"
@@ -25,6 +26,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -32,28 +34,9 @@ namespace {
 
 using emusim::UsageError;
 
-const char* kUsage =
-    "usage: inverse_dynamics --urdf FILE --kinematics FILE --output FILE.sto [options]\n"
-    "  --feet both|right     both (default): both feet in the foot restraint; the pelvis weld of\n"
-    "                        loop_closures.xml beside the URDF (or --loop-closures FILE) closes the\n"
-    "                        legs' loop, the load split minimises the sum of squared active joint torques.\n"
-    "                        right: the URDF tree alone; everything above the pelvis stands on the right leg\n"
-    "  --loop-closures FILE  the loop closures for --feet both\n"
-    "  --suit                the EMU: its mass (emu_mass_properties.xml beside the URDF, or --suit-mass)\n"
-    "                        and its joint torques (models/emu/suit.csv, or --suit-joints); adds per suit\n"
-    "                        joint <coordinate>_suit_moment (N m), _suit_power (W), _suit_work (J) and\n"
-    "                        writes the work summary\n"
-    "  --suit-mass FILE      EMU mass properties XML (implies --suit)\n"
-    "  --suit-joints FILE    suit joint file (suit.csv format; implies --suit)\n"
-    "  --summary FILE        with --suit: the work summary CSV (default: OUTPUT with .sto -> _suit_cost.csv)\n"
-    "  --passive             passive joint impedance (passive_joints.xml beside the URDF) as a load: the\n"
-    "                        moments are then what is left for the muscles\n"
-    "  --gravity GX,GY,GZ    uniform gravity in the foot-restraint frame, m/s^2 (default 0,0,0: orbit)\n"
-    "  --range-allowance DEG how far a coordinate may go past its URDF range before the motion is\n"
-    "                        refused, in [0, 90] deg (default 5: the passive stop's allowance)\n"
-    "  --max-frames N        refuse a motion of more than N frames (default 200000: about 0.7 GB and\n"
-    "                        40 s; each frame holds about 3.2 kB); at most 10000000. A motion of more\n"
-    "                        than 20000 frames prints its progress on stderr\n"
+const char* kWhat = "inverse_dynamics: the net generalized force at every coordinate of a URDF model for each frame of "
+                    "a recorded motion, and with --suit what the EMU costs in it";
+const char* kNotes =
     "Outputs: FILE.sto and the summary are replaced only if inverse_dynamics wrote them, and never\n"
     "when one is an input (--kinematics, --urdf, ...).\n"
     "Kinematics: CSV (rad, m) or OpenSim .mot/.sto; missing speeds and accelerations from a quintic GCV\n"
@@ -83,52 +66,50 @@ SimTK::Vec3 parseGravity(const std::string& text) {
   SimTK::Vec3 g;
   int i = 0;
   for (std::string part; std::getline(ss, part, ',');) {
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    if (i >= 3 || part.empty() || *end != '\0' || !std::isfinite(v)) throw bad;
+    double v = 0;
+    if (i >= 3 || !emusim::parseFiniteNumber(part, v)) throw bad;
     g[i++] = v;
   }
   if (i != 3) throw bad;
   return g;
 }
 
-Arguments parseArguments(int argc, char** argv) {
+Arguments parseArguments(int argc, char** argv, std::optional<int>& exitNow) {
   Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string opt = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError{opt + " needs a value"};
-      return argv[++i];
-    };
-    if (opt == "--urdf") a.urdf = value();
-    else if (opt == "--kinematics") a.kinematics = value();
-    else if (opt == "--output") a.output = value();
-    else if (opt == "--feet") a.feet = value();
-    else if (opt == "--loop-closures") a.loopClosures = value();
-    else if (opt == "--suit") a.suit = true;
-    else if (opt == "--suit-mass") { a.suitMass = value(); a.suit = true; }
-    else if (opt == "--suit-joints") { a.suitJoints = value(); a.suit = true; }
-    else if (opt == "--summary") a.summary = value();
-    else if (opt == "--passive") a.passive = true;
-    else if (opt == "--range-allowance") {
-      const std::string text = value();
-      char* end = nullptr;
-      a.rangeAllowance_deg = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !(a.rangeAllowance_deg >= 0 && a.rangeAllowance_deg <= 90))
-        throw UsageError{"--range-allowance expects degrees in [0, 90], got '" + text + "'"};
-    }
-    else if (opt == "--max-frames") {
-      const std::string text = value();
-      char* end = nullptr;
-      const double n = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !(n >= 1 && n <= static_cast<double>(kLargestMaxFrames)) || n != std::floor(n))
-        throw UsageError{"--max-frames expects an integer in [1, " + std::to_string(kLargestMaxFrames) + "], got '" + text + "'"};
-      a.maxFrames = static_cast<std::size_t>(n);
-    }
-    else if (opt == "--gravity") { a.gravityText = value(); a.gravity = parseGravity(a.gravityText); }
-    else if (opt == "--help" || opt == "-h") { std::cout << kUsage; std::exit(0); }
-    else throw UsageError{"unknown option '" + opt + "'"};
-  }
+  auto app = emusim::makeCommandLine("inverse_dynamics", kWhat, kNotes);
+  app->add_option("--urdf", a.urdf, "the model (URDF); required")->type_name("FILE");
+  app->add_option("--kinematics", a.kinematics, "the recorded motion (CSV in rad and m, or OpenSim .mot/.sto); required")
+      ->type_name("FILE");
+  app->add_option("--output", a.output, "the generalized forces (OpenSim .sto); required")->type_name("FILE.sto");
+  app->add_option("--feet", a.feet,
+                  "both: both feet in the foot restraint; the pelvis weld of loop_closures.xml beside the URDF (or "
+                  "--loop-closures FILE) closes the legs' loop, the load split minimises the sum of squared active joint "
+                  "torques. right: the URDF tree alone; everything above the pelvis stands on the right leg")
+      ->type_name("both|right")->capture_default_str();
+  app->add_option("--loop-closures", a.loopClosures, "the loop closures for --feet both")
+      ->type_name("FILE")->default_str("loop_closures.xml beside the URDF");
+  app->add_flag("--suit", a.suit,
+                "the EMU: its mass (emu_mass_properties.xml beside the URDF, or --suit-mass) and its joint torques "
+                "(models/emu/suit.csv, or --suit-joints); adds per suit joint <coordinate>_suit_moment (N m), "
+                "_suit_power (W), _suit_work (J) and writes the work summary");
+  app->add_option("--suit-mass", a.suitMass, "EMU mass properties XML (implies --suit)")->type_name("FILE");
+  app->add_option("--suit-joints", a.suitJoints, "suit joint file (suit.csv format; implies --suit)")->type_name("FILE");
+  app->add_option("--summary", a.summary, "with --suit: the work summary CSV")
+      ->type_name("FILE")->default_str("OUTPUT with .sto -> _suit_cost.csv");
+  app->add_flag("--passive", a.passive,
+                "passive joint impedance (passive_joints.xml beside the URDF) as a load: the moments are then what is "
+                "left for the muscles");
+  app->add_option("--gravity", a.gravityText, "uniform gravity in the foot-restraint frame, m/s^2, three finite numbers (0,0,0: orbit)")
+      ->type_name("GX,GY,GZ")->capture_default_str();
+  emusim::addNumber(*app, "--range-allowance", a.rangeAllowance_deg, emusim::numberIn(0, 90), "DEG",
+                    "how far a coordinate may go past its URDF range before the motion is refused, deg (5: the passive "
+                    "stop's allowance)");
+  emusim::addNumber(*app, "--max-frames", a.maxFrames, emusim::integerIn(1, static_cast<long long>(kLargestMaxFrames)), "N",
+                    "refuse a motion of more than N frames (200000: about 0.7 GB and 40 s; each frame holds about "
+                    "3.2 kB); a motion of more than 20000 frames prints its progress on stderr");
+  if ((exitNow = emusim::parseCommandLine(*app, argc, argv))) return a;
+  a.gravity = parseGravity(a.gravityText);
+  a.suit = a.suit || app->count("--suit-mass") || app->count("--suit-joints");
   if (a.urdf.empty() || a.kinematics.empty() || a.output.empty())
     throw UsageError{"--urdf, --kinematics and --output are required"};
   if (a.feet != "both" && a.feet != "right") throw UsageError{"--feet expects both or right, got '" + a.feet + "'"};
@@ -293,7 +274,9 @@ std::string summaryCsv(const emusim::HumanModel& model, const emusim::Coordinate
 }
 
 int run(int argc, char** argv) {
-  const Arguments a = parseArguments(argc, argv);
+  std::optional<int> exitNow;
+  const Arguments a = parseArguments(argc, argv, exitNow);
+  if (exitNow) return *exitNow;  // --help, --version
   const std::vector<std::pair<std::string, std::string>> inputs{{"--kinematics", a.kinematics}, {"--urdf", a.urdf},
       {"--loop-closures", a.loopClosures}, {"--suit-mass", a.suitMass}, {"--suit-joints", a.suitJoints}};
   emusim::requireReplaceableFile("--output", a.output, kSignature, inputs);

@@ -69,7 +69,7 @@ grep -q "is -20 deg, outside its range \[0, 150\] deg + 5 deg stop allowance" "$
 # ... which a wider allowance, given explicitly, lets through (the spline's kink aside).
 "$id" --urdf "$urdf" --kinematics "$work/hyper.mot" --output "$work/hyper.sto" --feet right --range-allowance 25 > /dev/null
 test -s "$work/hyper.sto"
-bad "--range-allowance expects degrees in .0, 90." --urdf "$urdf" --kinematics "$mot" --range-allowance 100
+bad "--range-allowance: '100' is not in .0, 90." --urdf "$urdf" --kinematics "$mot" --range-allowance 100
 # Outputs never overwrite an input or a file the tool did not write (issue 19): the recording
 # as --output or --summary, or a user's file of the summary's name, are refused and unchanged.
 cp "$mot" "$work/recording.mot" && sum_before=$(md5sum < "$work/recording.mot")

@@ -92,7 +92,7 @@ expect_error() {  # expect_error NAME PATTERN ARGS...
 }
 expect_error "no output" "--output DIR is required" --conditions rigid_suited
 expect_error "unknown condition" "unknown condition 'floating_suited'" --output "$dir/bad" --conditions floating_suited
-expect_error "bad interval" "--interval must be a number in (0, 0.01]" --output "$dir/bad" --interval 0.05
+expect_error "bad interval" "--interval: '0.05' is not in (0, 0.01]" --output "$dir/bad" --interval 0.05
 expect_error "unknown option" "unknown option '--speed'" --output "$dir/bad" --speed 2
 expect_error "repeated condition" "condition 'rigid_suited' is given twice" --output "$dir/bad" --conditions rigid_suited,rigid_suited
 expect_error "empty condition" "unknown condition ''" --output "$dir/bad" --conditions rigid_suited,
@@ -102,7 +102,7 @@ expect_error "hold too long" "hold time must be in \\[0, 60\\] s" --output "$dir
 # An output path with a quote and a space: the figures script runs without a shell.
 "$example" --output "$dir/it's a dir" --conditions rigid_unsuited > /dev/null 2> "$dir/stderr" || fail "quoted path: $(cat "$dir/stderr")"
 [[ "$(head -c 4 "$dir/it's a dir/figures/figure_4_3_rigid_stick_figures.png" 2>/dev/null | tail -c 3)" == "PNG" ]] || fail "quoted path: no figure"
-"$example" --help | grep -q "usage: spartan_payload" || fail "--help"
+"$example" --help | grep -q "^spartan_payload: " || fail "--help"
 # Rerunning into the same folder with fewer conditions replaces the study whole: no stale
 # condition folders, no temporary folders left beside it.
 "$example" --output "$dir/study" --conditions rigid_unsuited --no-figures > /dev/null || fail "rerun"

@@ -30,7 +30,7 @@ printf 'angle_deg\n10\n-10\n10\n' > "$dir/ankle.csv"
 "$tool" --joint ankle --input "$dir/ankle.csv" --output "$dir/ankle_out.csv" || fail "ankle run"
 awk -F, 'NR > 2 { d = $2 - 0.068 * $1; if (d * d > 1e-20) { print "FAIL: ankle " $0; bad = 1 } } END { exit bad }' \
   "$dir/ankle_out.csv" || failures=$((failures + 1))
-"$tool" --help | grep -q "usage: hysteresis_trace" || fail "--help"
+"$tool" --help | grep -q "^hysteresis_trace: " || fail "--help"
 # Issue 19: the output never overwrites its input, nor a file the tool did not write; its own
 # earlier output is replaced.
 cp "$dir/motion.csv" "$dir/motion_copy.csv" && echo "my notes" > "$dir/notes.csv"
@@ -63,7 +63,7 @@ expect_error "unreadable" "cannot open" --joint elbow --input "$dir/absent.csv"
 expect_error "bad loop file" "badloop.csv:3.*below the decreasing" --joint "$dir/badloop.csv" --input "$dir/motion.csv"
 expect_error "unknown option" "unknown option '--speed'" --joint elbow --input "$dir/motion.csv" --speed 3
 expect_error "bad initial" "--initial must be" --joint elbow --input "$dir/motion.csv" --initial sideways
-expect_error "bad step" "--everett expects a number" --joint elbow --everett fine
+expect_error "bad step" "--everett: 'fine' is not a finite number" --joint elbow --everett fine
 expect_error "both modes" "exactly one of --input" --joint elbow --input "$dir/motion.csv" --everett 2
 expect_error "grid too fine" "1e-09 deg is too fine for the 115 deg range.*at most 2001" --joint elbow --input "$dir/motion.csv" --node-spacing 1e-9
 expect_error "everett too fine" "gives 19167 angles.*at most 2001" --joint elbow --everett 0.006

@@ -108,12 +108,12 @@ expect_error "outside the joint's range" "shifted.csv:2: angle 199.9 deg is impl
 data | awk -F, 'NR == 1 { print; next } { print $1 "," ($2 * 3 / 115.2) "," $3 }' > "$dir/narrow.csv"
 expect_error "narrow range" "narrow.csv: the angle range .* deg is shorter than two grid spacings (4 deg)" --data "$dir/narrow.csv"
 expect_error "bad joint name" "--joint NAME may contain" --data "$sample" --joint "../x"
-expect_error "bad threshold" "--reversal-threshold expects a number > 0" --data "$sample" --reversal-threshold -1
+expect_error "bad threshold" "--reversal-threshold: '-1' is not > 0" --data "$sample" --reversal-threshold -1
 expect_error "unknown option" "unknown option '--speed'" --data "$sample" --speed 3
 # Missing parent folders are created (and removed again by a run that fails: output_folder_test).
 "$tool" --data "$sample" --output "$dir/absent/deeper/out" --no-figure > /dev/null 2> "$dir/stderr" || fail "missing parents: $(cat "$dir/stderr")"
 [[ -s "$dir/absent/deeper/out/report.md" ]] || fail "missing parents: no report"
-"$tool" --help | grep -q "usage: identify_suit_joint" || fail "--help"
+"$tool" --help | grep -q "^identify_suit_joint: " || fail "--help"
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"

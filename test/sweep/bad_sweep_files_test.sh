@@ -69,7 +69,7 @@ usage() {  # expected-message-fragment, then the arguments
   test "$rc" = 2 || { echo "exit $rc, not 2: $*"; exit 1; }
   grep -q -- "$expect" "$work/err" || { echo "expected '$expect', got: $(cat "$work/err")"; exit 1; }
 }
-usage "--resolution must be a number in (0, 1], got '0'" --breakpoints spartan_breakpoints --output "$work/out" --resolution 0
+usage "--resolution: '0' is not in (0, 1]" --breakpoints spartan_breakpoints --output "$work/out" --resolution 0
 usage "--resolution needs --breakpoints" --sweep spartan_sensitivity --output "$work/out" --resolution 0.1
 usage "--breakpoints FILE is its own mode" --breakpoints spartan_breakpoints --sweep spartan_sensitivity --output "$work/out"
 usage "--breakpoints FILE is its own mode: not with --collect" --breakpoints spartan_breakpoints --collect "$work/out"

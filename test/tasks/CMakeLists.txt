@@ -32,6 +32,6 @@ set_tests_properties(tasks.settle_rule_of_the_shipped_tasks PROPERTIES LABELS lo
 # `astronaut` row (issue 21).
 add_test(NAME tasks.spartan_task_on_the_shipped_astronauts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaled_astronauts_test.sh $<TARGET_FILE:emusim_task> ${PROJECT_SOURCE_DIR}/models
-          ${CMAKE_CURRENT_BINARY_DIR}/scaled_astronauts $<TARGET_FILE:emusim_sweep_tool>)
+          ${CMAKE_CURRENT_BINARY_DIR}/scaled_astronauts $<TARGET_FILE:emusim_sweep>)
 
 emusim_time_limits_here()
