@@ -125,7 +125,7 @@ usage 2 "--task FILE is required" --output "$work/usage_out"
 usage 2 "--jobs: '0' is not an integer in [1, 64]" --task handwheel --output "$work/usage_out" --jobs 0
 usage 2 "unknown option '--colour'" --task handwheel --output "$work/usage_out" --colour red
 usage 1 "unknown condition 'floating_suited'" --task handwheel --output "$work/usage_out" --conditions floating_suited
-usage 1 "recording interval must be in (0, 0.01] s" --task handwheel --output "$work/usage_out" --interval 0.5
+usage 2 "--interval: '0.5' is not in (0, 0.01]" --task handwheel --output "$work/usage_out" --interval 0.5
 usage 2 "--task 'crane' is neither a file path nor a shipped task; shipped tasks: handwheel, " --task crane --output "$work/usage_out"
 mkdir -p "$work/not_ours" && touch "$work/not_ours/precious.txt"
 usage 1 "was not written by emusim_task" --task handwheel --output "$work/not_ours" --conditions rigid_unsuited
