@@ -88,16 +88,16 @@ set(EMUSIM_TIME_LIMITS
   "fuzz.dynamometer: seeds and regression inputs replay cleanly|0.1|30"
   "fuzz.task_file: seeds and regression inputs replay cleanly|0.1|30"
   "bench.preisach_benchmark_runs|0.1|30"
-  # tools: every program's command line (measured times filled in below)
+  # tools: every program's command line (ctest -j2 of the whole quick suite, 2026-12-24)
   "command_line_tests|0.1|30"
-  "tools.emusim_task_command_line|1|30"
-  "tools.inverse_dynamics_command_line|1|30"
-  "tools.emusim_sweep_command_line|1|30"
-  "tools.identify_suit_joint_command_line|1|30"
-  "tools.hysteresis_trace_command_line|1|30"
-  "tools.spartan_payload_command_line|1|30"
-  "tools.elbow_hysteresis_test_command_line|1|30"
-  "tools.mistyped_shipped_name_lists_the_shipped_names|1|30"
+  "tools.emusim_task_command_line|2.4|30"
+  "tools.inverse_dynamics_command_line|3.2|30"
+  "tools.emusim_sweep_command_line|5.5|30"
+  "tools.identify_suit_joint_command_line|3.3|30"
+  "tools.hysteresis_trace_command_line|1.9|30"
+  "tools.spartan_payload_command_line|3.6|30"
+  "tools.elbow_hysteresis_test_command_line|0.8|30"
+  "tools.mistyped_shipped_name_lists_the_shipped_names|1.5|30"
   "tools.emusim_sweep_target_is_the_program|0.1|30"
 )
 

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,13 @@ std::string refusal(const emusim::NumberRule& rule, const std::string& value, do
   std::vector<std::string> words{"t", "--x", value};
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
+  std::optional<int> exitNow;
   try {
-    REQUIRE_FALSE(emusim::parseCommandLine(*app, static_cast<int>(argv.size()), argv.data()));
+    exitNow = emusim::parseCommandLine(*app, static_cast<int>(argv.size()), argv.data());
   } catch (const emusim::UsageError& e) {
     return e.message;
   }
+  REQUIRE_FALSE(exitNow);  // accepted: the program is to run
   if (parsed) *parsed = x;
   return "";
 }
@@ -45,7 +48,7 @@ TEST_CASE("a number is finite and the whole text: nan, inf, 1e999, blanks and tr
   CHECK(x == -7.25);
 }
 
-TEST_CASE("an interval rule keeps its ends: (0, 0.01] refuses 0 and accepts 0.01") {
+TEST_CASE("an interval rule keeps its ends: open at 0 it refuses 0, closed at 0.01 it accepts 0.01") {
   const emusim::NumberRule r = emusim::numberIn(0, 0.01, true);
   CHECK(r.text == "in (0, 0.01]");
   CHECK(refusal(r, "0") == "--x: '0' is not in (0, 0.01]");
@@ -73,7 +76,7 @@ TEST_CASE("an integer rule takes digits only, within its bounds") {
     CHECK(refusal(r, bad) == std::string("--x: '") + bad + "' is not an integer in [1, 64]");
 }
 
-TEST_CASE("usage errors come as UsageError in one wording; --help and --version ask to exit 0") {
+TEST_CASE("usage errors come as UsageError in one wording, and --help and --version ask to exit 0") {
   auto app = emusim::makeCommandLine("t", "t: a test");
   std::string word;
   app->add_option("--word", word, "a word");

@@ -1,7 +1,8 @@
 #pragma once
 // The shared main() of emusim's command-line tools: a usage error exits 2, any other error 1,
 // each reported as one `error: ...` line on stderr (a multi-line message, e.g. from Simbody,
-// has its line breaks replaced by "; ").
+// has its line breaks replaced by "; "). The programs' command line (CommandLine.h) throws its
+// usage errors as UsageError, so every program reports them the same way.
 #include <exception>
 #include <iostream>
 #include <string>
