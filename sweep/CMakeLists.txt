@@ -24,3 +24,7 @@ emusim_add_library(sweep
 # emusim_spartan (studies/spartan, defined later in the tree; resolved at generation).
 emusim_add_tool(emusim_sweep SOURCES tools/emusim_sweep.cpp DEPENDS emusim::sweep emusim_spartan)
 install(FILES tools/plot_sweep.py tools/plot_breakpoints.py DESTINATION ${CMAKE_INSTALL_DATADIR}/emusim)
+# The program's target was emusim_sweep_tool until the programs' targets took their names; the
+# old name still builds it while the README says it (PROPOSAL-cli.md), then it can go.
+add_custom_target(emusim_sweep_tool)
+add_dependencies(emusim_sweep_tool emusim_sweep)
