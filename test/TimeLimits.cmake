@@ -70,6 +70,7 @@ set(EMUSIM_TIME_LIMITS
   "sweep.breakpoints_agree_with_direct_runs|45|180"
   "sweep.breakpoints_slurm_equal_local_and_resume|45|180"
   "sweep.plugin_sweep_on_slurm_equals_local|18|180"
+  "sweep.plot_one_parameter_sweep|22|90"
   # plugin (examples/plugin against the installed package)
   "plugin.example_builds_against_the_installed_package|19.2|80"
   "plugin.emusim_task_and_the_direct_program_agree|4.5|30"

@@ -9,14 +9,22 @@
     arms' reach; reachable, but no posture inside the joint ranges places the hands; a joint
     leaves its range during the motion; another validity check failed; or anything else (e.g. no
     equilibrium start). The thesis's grasp (0, 0) is a star.
+  one-parameter sweeps (a grid or list row of one parameter, or an astronauts row alone):
+    sweep_<parameter>.png  total work (J, summed over every coordinate) against the parameter, one
+                           line per condition run; beside it the suit's premium as a ratio,
+                           suited / unsuited total work (x), per lower body with both conditions.
+                           A run without a result is left out of its line (the legend counts them).
   one-at-a-time sweeps (the sensitivity report):
     tornado_<figure>.png   one tornado per headline figure: the change of the figure (relative to
                            the baseline) when each parameter is set -X % and +X %
     tornado_totals.png     the four thesis totals side by side
     DIR/findings_robustness.md (written by emusim_sweep --collect) is the findings table.
 
-Usage: plot_sweep.py DIR. A missing or malformed file is one `error:` line on stderr and exit 1.
+Conditions not run get no panel. A folder with nothing to draw (e.g. a grid of two parameters
+other than the grasp offsets) says so and exits 0 without making DIR/figures. Usage: plot_sweep.py
+DIR (--help). A missing or malformed file is one `error:` line on stderr and exit 1.
 """
+import argparse
 import csv
 import os
 import re
@@ -122,11 +130,12 @@ def workspace_figures(rows, out):
     xs = sorted({k[0] for k in cells})
     ys = sorted({k[1] for k in cells})
     present = [c for c in CONDITIONS if any(c in v for v in cells.values())]
-    fig, axes = plt.subplots(2, 2, figsize=(11, 9.5))
-    for ax, c in zip(axes.flat, CONDITIONS):
-        if c not in present:
-            ax.axis("off")
-            continue
+    ncol = min(2, len(present))
+    nrow = (len(present) + 1) // 2
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5.5 * ncol, 4.2 * nrow + 1.1), squeeze=False)
+    for ax in axes.flat[len(present):]:
+        ax.set_visible(False)  # an odd count: the last cell stays empty, not drawn
+    for ax, c in zip(axes.flat, present):
         marks = {k: v[c][0] for k, v in cells.items() if c in v and v[c][0] != "ok"}
         draw_map(ax, xs, ys, lambda x, y, c=c: cells[(x, y)].get(c, (None, None))[1], marks,
                  f"{c}: total work", "viridis", "total work (J)")
@@ -135,8 +144,11 @@ def workspace_figures(rows, out):
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(os.path.join(out, "workspace_work.png"), dpi=80)
     plt.close(fig)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 5))
-    for ax, lower in zip(axes, ("rigid", "compliant")):
+    lowers = [lower for lower in ("rigid", "compliant") if f"{lower}_suited" in present and f"{lower}_unsuited" in present]
+    if not lowers:
+        return ["workspace_work.png"]
+    fig, axes = plt.subplots(1, len(lowers), figsize=(5.5 * len(lowers), 5), squeeze=False)
+    for ax, lower in zip(axes[0], lowers):
         su, un = f"{lower}_suited", f"{lower}_unsuited"
 
         def premium(x, y):
@@ -190,7 +202,11 @@ def sensitivity_figures(folder, out):
         written.append(name)
     totals = [f for f in by_figure if "total (Table" in f]
     if totals:
-        fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+        ncol = min(2, len(totals))  # one panel per total the sweep ran: no blank panels
+        nrow = (len(totals) + 1) // 2
+        fig, axes = plt.subplots(nrow, ncol, figsize=(6 * ncol, 4 * nrow), squeeze=False)
+        for ax in axes.flat[len(totals):]:
+            ax.set_visible(False)
         for ax, f in zip(axes.flat, sorted(totals, key=lambda f: CONDITIONS.index(f.split()[0]))):
             tornado(ax, f, by_figure[f])
         fig.tight_layout()
@@ -200,21 +216,114 @@ def sensitivity_figures(folder, out):
     return written
 
 
+def sweep_axes(header):
+    """The swept columns of sweep.csv: those between run_id and condition."""
+    if "run_id" not in header or "condition" not in header:
+        raise InputError("sweep.csv: missing column run_id or condition")
+    return header[header.index("run_id") + 1:header.index("condition")]
+
+
+def axis_value(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def one_parameter_figure(rows, name, out):
+    """sweep_<name>.png: total work against the one swept parameter, one line per condition, and
+    the suit's premium (suited / unsuited, x) per lower body with both conditions."""
+    import matplotlib.pyplot as plt
+    totals, failed = defaultdict(dict), defaultdict(set)  # condition -> value text -> J; runs without one
+    for r in rows:
+        c, v = r["condition"], r[name]
+        if r["status"] != "ok":
+            failed[c].add(v)
+            continue
+        totals[c][v] = totals[c].get(v, 0.0) + float(r["work_J"])
+    values = list(dict.fromkeys(r[name] for r in rows))  # the sweep's order
+    numeric = all(axis_value(v) is not None for v in values)
+    position = {v: (axis_value(v) if numeric else k) for k, v in enumerate(values)}
+    present = [c for c in CONDITIONS if totals.get(c)] + [c for c in totals if c not in CONDITIONS and totals[c]]
+    if not present:
+        return []
+    lowers = [lower for lower in ("rigid", "compliant") if f"{lower}_suited" in present and f"{lower}_unsuited" in present]
+    fig, axes = plt.subplots(1, 2 if lowers else 1, figsize=(11 if lowers else 6.5, 4.6), squeeze=False)
+    ax = axes[0][0]
+    styles = {"rigid_unsuited": ("tab:blue", "-", "o"), "rigid_suited": ("tab:blue", "--", "s"),
+              "compliant_unsuited": ("tab:green", "-", "o"), "compliant_suited": ("tab:green", "--", "s")}
+    for c in present:
+        colour, ls, mk = styles.get(c, ("tab:gray", "-", "^"))
+        xs = sorted((position[v], w) for v, w in totals[c].items())
+        miss = f", {len(failed[c])} without a result" if failed.get(c) else ""
+        ax.plot([x for x, _ in xs], [w for _, w in xs], color=colour, linestyle=ls, marker=mk, label=c + miss)
+    ax.set_ylabel("total work, every coordinate (J)")
+    ax.set_title("total joint work", fontsize=9)
+    ax.legend(fontsize=7, title="condition (solid unsuited, dashed suited)", title_fontsize=7)
+    if lowers:
+        ax2 = axes[0][1]
+        for lower in lowers:
+            su, un = totals[f"{lower}_suited"], totals[f"{lower}_unsuited"]
+            xs = sorted((position[v], su[v] / un[v]) for v in su if v in un and un[v] > 0)
+            ax2.plot([x for x, _ in xs], [p for _, p in xs], color=styles[f"{lower}_suited"][0], marker="D",
+                     label=f"{lower} lower body")
+        ax2.axhline(1.0, color="0.5", linewidth=0.8)
+        ax2.set_ylabel("suit premium, suited / unsuited total work (x)")
+        ax2.set_title("the suit's premium (1x: none)", fontsize=9)
+        ax2.legend(fontsize=7)
+    for a in axes[0]:
+        a.set_xlabel(name.replace("_", " "))
+        if not numeric:
+            a.set_xticks(range(len(values)))
+            a.set_xticklabels(values, rotation=20, ha="right", fontsize=7)
+        a.grid(alpha=0.3)
+    fig.suptitle(f"sweep over {name.replace('_', ' ')}: {len(values)} value(s)", fontsize=10)
+    fig.tight_layout()
+    file = "sweep_" + re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_") + ".png"
+    fig.savefig(os.path.join(out, file), dpi=80)
+    plt.close(fig)
+    return [file]
+
+
 def main(argv):
-    if len(argv) != 2:
-        raise InputError("usage: plot_sweep.py DIR")
-    folder = argv[1]
+    parser = argparse.ArgumentParser(prog="plot_sweep.py", description="Draws the figures of an emusim_sweep "
+                                     "output folder into DIR/figures: the workspace maps of a grasp-offset grid, the "
+                                     "lines of a one-parameter sweep, or the tornado plots of a one-at-a-time sweep.")
+    parser.add_argument("dir", metavar="DIR", help="the output folder of emusim_sweep --output DIR (with sweep.csv)")
+    folder = parser.parse_args(argv[1:]).dir
     rows, header = read_csv(os.path.join(folder, "sweep.csv"))
     import matplotlib
     matplotlib.use("Agg")
     out = os.path.join(folder, "figures")
-    os.makedirs(out, exist_ok=True)
+    axes = [a for a in sweep_axes(header) if a not in ("group", "change")]
     if "group" in header and "change" in header:
-        written = sensitivity_figures(folder, out)
+        kind = "sensitivity"
     elif "grasp_offset_x" in header and "grasp_offset_y" in header:
-        written = workspace_figures(rows, out)
+        kind = "workspace"
+    elif len(axes) == 1:
+        kind = "one"
     else:
-        raise InputError(f"{folder}: neither a grasp-offset grid nor a one-at-a-time sweep: nothing to draw")
+        print(f"{folder}: nothing to draw: {len(axes)} swept parameters ({', '.join(axes) or 'none'}); plot_sweep.py "
+              "draws a grasp-offset grid, a one-parameter sweep or a one-at-a-time sweep; no figures written")
+        return
+    made = not os.path.isdir(out)
+    os.makedirs(out, exist_ok=True)
+    try:
+        if kind == "sensitivity":
+            written = sensitivity_figures(folder, out)
+        elif kind == "workspace":
+            written = workspace_figures(rows, out)
+        else:
+            written = one_parameter_figure(rows, axes[0], out)
+    except BaseException:
+        if made and not os.listdir(out):
+            os.rmdir(out)  # an error leaves no empty folder behind
+        raise
+    if not written:
+        if made and not os.listdir(out):
+            os.rmdir(out)
+        print(f"{folder}: nothing to draw: no run has a result; no figures written")
+        return
     print(f"wrote {len(written)} figure(s) into {out}")
 
 

@@ -144,11 +144,13 @@ std::string plotScript() {
   throw emusim::Error("plot_task.py not found beside " + models.string() + " (use --no-figures to skip the figures)");
 }
 
-// Runs the figures script on the output folder; its error line is passed on.
-void drawFigures(const std::string& folder) {
-  const std::string python = "/usr/bin/python3", script = plotScript();
+// Runs the figures script on the output folder (the task file gives the driven body's size to draw); its
+// error line is passed on.
+void drawFigures(const std::string& folder, const std::string& taskFile) {
+  const std::string python = "/usr/bin/python3", script = plotScript(), taskOption = "--task";
   std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
-                          const_cast<char*>(folder.c_str()), nullptr};
+                          const_cast<char*>(folder.c_str()), const_cast<char*>(taskOption.c_str()),
+                          const_cast<char*>(taskFile.c_str()), nullptr};
   pid_t pid = 0;
   if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
     throw emusim::Error("cannot start " + python + " for the figures (use --no-figures to skip them)");
@@ -275,7 +277,7 @@ int run(int argc, char** argv) {
   }
   emusim::writeFileAtomically(out.path("summary.csv"), summary);
   emusim::writeFileAtomically(out.path("checks.csv"), checks);
-  if (a.figures) drawFigures(out.stagingFolder().string());
+  if (a.figures) drawFigures(out.stagingFolder().string(), def.file);
   out.commit();
   std::cout << "wrote " << out.target().string() << "/summary.csv, checks.csv and one folder per condition\n" << checks;
   return 0;
