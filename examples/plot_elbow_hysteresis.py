@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Plots the elbow hysteresis test like the thesis's Figures 4.1 and 4.2.
 
-usage: plot_elbow_hysteresis.py DIR
+usage: plot_elbow_hysteresis.py DIR (--help)
 DIR holds the output of elbow_hysteresis_test: elbow_trace.csv (time_s,angle_deg,torque_Nm),
 everett_surface.csv (alpha_deg,beta_deg,everett_Nm) and interface_t60.csv (turning points at
 t = 60 s). Writes DIR/figure_4_1_elbow_hysteresis.png and DIR/figure_4_2_everett_surface.png.
 Needs python3-matplotlib (Debian package); uses only the standard csv module otherwise.
 """
+import argparse
 import csv
 import os
 import sys
@@ -106,11 +107,14 @@ def figure_4_2(directory):
 
 
 def main(argv):
-    if len(argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
+    parser = argparse.ArgumentParser(prog="plot_elbow_hysteresis.py", description="Plots the elbow hysteresis test "
+                                     "like the thesis's Figures 4.1 and 4.2 (DIR/figure_4_1_elbow_hysteresis.png, "
+                                     "DIR/figure_4_2_everett_surface.png).")
+    parser.add_argument("dir", metavar="DIR", help="the output folder of elbow_hysteresis_test (elbow_trace.csv, "
+                        "everett_surface.csv, interface_t60.csv)")
+    directory = parser.parse_args(argv[1:]).dir
     try:
-        for path in (figure_4_1(argv[1]), figure_4_2(argv[1])):
+        for path in (figure_4_1(directory), figure_4_2(directory)):
             print("wrote", path)
     except (OSError, ValueError, KeyError) as e:
         print(f"error: {e}", file=sys.stderr)

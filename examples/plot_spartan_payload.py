@@ -71,9 +71,10 @@ FOOTNOTE = "Suit loops are placeholder estimates (models/emu)"
 SUIT_PANELS = ("r_shoulder", "r_elbow", "r_knee", "r_ankle")
 SUIT_QUANTITIES = ("suit_angle_deg", "hysteresis_torque_Nm", "damping_torque_Nm",
                    "passive_torque_Nm", "suit_power_W", "suit_work_J")
-# Compliant dashed over rigid solid, so paths that coincide stay visible.
-LOOP_STYLE = {"rigid": dict(color="tab:red", linestyle="-", linewidth=2.0),
-              "compliant": dict(color="tab:green", linestyle="--", linewidth=1.4)}
+# Rigid wide and light below, compliant narrow and dark on top, so paths that coincide both show.
+LOOP_STYLE = {"rigid": dict(color="tab:red", linestyle="-", linewidth=4.0, alpha=0.55, zorder=3),
+              "compliant": dict(color="darkgreen", linestyle="-", linewidth=1.6, zorder=4)}
+SHORT_PATH = 0.06  # a path spanning less than this fraction of its panel's angles gets a magnified inset
 MAJOR_LOOPS = "suit_major_loops.csv"
 SUIT_JOINTS = "suit_joints.csv"
 SUIT_FIGURE = "figure_suit_loops.png"
@@ -431,8 +432,17 @@ def stick_figure(lower, data, number, out_dir):
     if len(suits) == 2 and identical_stick(data, frames):
         title += "\n(suited and unsuited positions identical)"
     fig.suptitle(title, fontsize=11)
-    fig.text(0.99, 0.005, "right side, sagittal (x-y) plane, anterior to the right, instants side by side; "
-             "square: payload CM; triangle: ankle", fontsize=7, ha="right", color="0.3")
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], marker="o", markersize=3, label=s, **STYLE[s]) for s in suits]
+    handles += [Line2D([], [], color="0.8", linewidth=1.0, label="grey: the posture at t = 0, for reference"),
+                Line2D([], [], marker="s", markersize=7, markerfacecolor="none", markeredgecolor="k", linestyle="none",
+                       label="payload centre of mass"),
+                Line2D([], [], marker="^", markersize=6, color="k", linestyle="none", label="ankle (foot restraint)"),
+                Line2D([], [], color="k", linewidth=0.6, linestyle=":", label="right hand to payload centre")]
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.32 / height), ncol=len(handles),
+               fontsize=7, frameon=False)
+    fig.text(0.99, 0.005, "right side, sagittal (x-y) plane, anterior to the right, instants side by side",
+             fontsize=7, ha="right", color="0.3")
     footnote(fig)
     return save(fig, out_dir, f"figure_4_{number}_{lower}_stick_figures.png")
 
@@ -477,9 +487,34 @@ def joint_panels():
     return fig, axes
 
 
+def idle_joints(data, key):
+    """The joints whose trace is zero in every condition (|value| < 1e-9: a locked joint's work is
+    round-off): the cumulative-work figure names them instead of drawing empty panels."""
+    return [label for label, coord in JOINTS
+            if all(abs(v) < 1e-9 for s in SUITS if s in data for v in data[s][key][coord])]
+
+
 def joint_figure(lower, data, number, key, ylabel, what, out_dir, name, min_span, totals=False):
-    fig, axes = joint_panels()
-    for k, (ax, (label, coord)) in enumerate(zip(axes.flat, JOINTS)):
+    idle = idle_joints(data, key) if totals else []
+    joints = [(label, coord) for label, coord in JOINTS if label not in idle]
+    if idle and joints:  # fewer panels than the shared 2 x 3: a figure of their own
+        ncol = min(3, len(joints))
+        nrow = (len(joints) + ncol - 1) // ncol
+        height = 1.7 + 2.8 * nrow  # 12 in wide as the shared panels: the title fits
+        fig, axes = new_figure(nrow, ncol, (12, height), sharex=True)
+        fig.subplots_adjust(left=0.07, right=0.99, bottom=0.55 / height, top=1 - 1.05 / height, wspace=0.2,
+                            hspace=0.22)
+        for ax in axes.flat[len(joints):]:
+            ax.set_visible(False)
+        fig.text(0.5, 1 - 0.5 / height, f"no work in either condition (0 J, not drawn): {', '.join(idle)}"
+                 + ("; ankle, knee and hip are locked in the rigid lower body"
+                    if lower == "rigid" and set(idle) >= {"ankle", "knee", "hip"} else ""),
+                 fontsize=9, ha="center", va="top", color="0.25")
+        xlabel_from = len(joints) - ncol
+    else:
+        fig, axes = joint_panels()
+        joints, xlabel_from = JOINTS, 3
+    for k, (ax, (label, coord)) in enumerate(zip(axes.flat, joints)):
         for s in SUITS:
             if s not in data:
                 continue
@@ -498,7 +533,7 @@ def joint_figure(lower, data, number, key, ylabel, what, out_dir, name, min_span
             mid = 0.5 * (high + low)
             ax.set_ylim(mid - 0.6 * min_span, mid + 0.6 * min_span)
         ax.ticklabel_format(axis="y", useOffset=False)
-        label_axes(ax, title=label, ylabel=ylabel, xlabel="time (s)" if k >= 3 else "")
+        label_axes(ax, title=label, ylabel=ylabel, xlabel="time (s)" if k >= xlabel_from else "")
         if totals:  # each panel's legend carries its total work
             ax.legend(fontsize=7, loc="upper left")
     if not totals:
@@ -509,6 +544,12 @@ def joint_figure(lower, data, number, key, ylabel, what, out_dir, name, min_span
              ha="center", va="top")
     footnote(fig)
     return save(fig, out_dir, name)
+
+
+def number(v, digits=1):
+    """v to `digits` decimals; a value that rounds to zero has no sign (no "-0.0")."""
+    text = f"{v:.{digits}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text
 
 
 def suit_loop_figure(suit, loops, out_dir):
@@ -526,37 +567,61 @@ def suit_loop_figure(suit, loops, out_dir):
         lowers = [lower for lower in LOWER_BODIES if lower in suit and j in suit[lower]["path"]]
         xs = [v for lower in lowers for v in suit[lower]["path"][j][0]]
         ys = [v for lower in lowers for v in suit[lower]["path"][j][1]]
-        # The traversed angles plus a margin; at least the major loop's full height there.
-        low, high = min(xs), max(xs)
-        margin = max(0.15 * (high - low), 3.0)
-        xlim = (low - margin, high + margin)
+        # Every panel shows its whole major loop (so the loop closes) and every path traversed.
         a, inc, dec = loops[j]
-        window = [v for k, x in enumerate(a) if xlim[0] <= x <= xlim[1] for v in (inc[k], dec[k])]
-        for x in xlim:  # the branches at the window's edges
-            if a[0] <= x <= a[-1]:
-                window += [float(np.interp(x, a, inc)), float(np.interp(x, a, dec))]
-        ylow, yhigh = min(ys + window), max(ys + window)
-        pad = 0.08 * (yhigh - ylow) if yhigh > ylow else 0.1 * max(abs(yhigh), 1.0)
+        low, high = min(xs + [a[0]]), max(xs + [a[-1]])
+        margin = 0.04 * (high - low) if high > low else 1.0
+        xlim = (low - margin, high + margin)
+        ylow, yhigh = min(ys + inc + dec), max(ys + inc + dec)
+        pad = 0.06 * (yhigh - ylow) if yhigh > ylow else 0.1 * max(abs(yhigh), 1.0)
         ax.plot(a, inc, color="k", linewidth=0.8, label="major loop, increasing angle")
         ax.plot(a, dec, color="0.55", linewidth=0.8, label="major loop, decreasing angle")
+        short = []
         for lower in lowers:
             x, y = suit[lower]["path"][j]
-            ax.plot(*loop_path(x, y), label=f"{lower} suited", **LOOP_STYLE[lower])
-            ax.plot([x[0]], [y[0]], marker="o", markersize=6, linestyle="none",
-                    markeredgecolor="k", color=LOOP_STYLE[lower]["color"])
-        ax.plot([], [], marker="o", markersize=6, linestyle="none", markeredgecolor="k",
-                markerfacecolor="none", label="start (t = 0)")
+            span = max(x) - min(x)
+            ax.plot(*loop_path(x, y), label=f"{lower} suited: {number(x[0])} to {number(x[-1])} deg", **LOOP_STYLE[lower])
+            colour = LOOP_STYLE[lower]["color"]
+            ax.plot([x[0]], [y[0]], marker="o", markersize=6, linestyle="none", markeredgecolor="k", color=colour, zorder=5)
+            ax.plot([x[-1]], [y[-1]], marker="s", markersize=5, linestyle="none", markeredgecolor="k", color=colour, zorder=5)
+            if 1e-3 <= span < SHORT_PATH * (xlim[1] - xlim[0]):
+                short.append(lower)
+        ax.plot([], [], marker="o", markersize=6, linestyle="none", markeredgecolor="k", markerfacecolor="none",
+                label="start (t = 0)")
+        ax.plot([], [], marker="s", markersize=5, linestyle="none", markeredgecolor="k", markerfacecolor="none",
+                label="end")
         still = [lower for lower in lowers if max(suit[lower]["path"][j][0]) -
                  min(suit[lower]["path"][j][0]) < 1e-3]
         if still:  # a locked joint's path is its start marker alone
             ax.text(0.5, 0.04, f"{' and '.join(still)} suited: suit angle constant", fontsize=8,
                     ha="center", color="0.3", transform=ax.transAxes)
+        if short:  # a short path would be a dot at this scale: magnified in an inset
+            inset = ax.inset_axes([0.56, 0.07, 0.41, 0.38])
+            px = [v for lower in short for v in suit[lower]["path"][j][0]]
+            py = [v for lower in short for v in suit[lower]["path"][j][1]]
+            wx = max(max(px) - min(px), 0.5)
+            ix = (min(px) - 0.25 * wx, max(px) + 0.25 * wx)
+            inset.plot(a, inc, color="k", linewidth=0.8)
+            inset.plot(a, dec, color="0.55", linewidth=0.8)
+            for lower in lowers:  # the other paths too, where they pass through the window
+                x, y = suit[lower]["path"][j]
+                inset.plot(*loop_path(x, y), **LOOP_STYLE[lower])
+                inset.plot([x[0]], [y[0]], marker="o", markersize=5, linestyle="none", markeredgecolor="k",
+                           color=LOOP_STYLE[lower]["color"], zorder=5)
+                inset.plot([x[-1]], [y[-1]], marker="s", markersize=4, linestyle="none", markeredgecolor="k",
+                           color=LOOP_STYLE[lower]["color"], zorder=5)
+            wy = max(max(py) - min(py), 0.05)
+            inset.set_xlim(*ix)
+            inset.set_ylim(min(py) - 0.3 * wy, max(py) + 0.3 * wy)
+            inset.tick_params(labelsize=6)
+            inset.set_title(f"{' and '.join(short)} suited, magnified", fontsize=7, pad=2)
+            ax.indicate_inset_zoom(inset, edgecolor="0.4")
         ax.set_xlim(*xlim)
         ax.set_ylim(ylow - pad, yhigh + pad)
+        ax.legend(fontsize=6, loc="upper left")
         side, name = j.split("_", 1)
         label_axes(ax, title={"r": "right ", "l": "left "}.get(side, side + " ") +
                    name.replace("_", " "), xlabel="suit angle (deg)", ylabel="suit torque f (N m)")
-    axes.flat[0].legend(fontsize=7, loc="best")
     fig.suptitle("emusim: suit joint loops traversed during the payload translation task "
                  f"(right side)\n{FOOTNOTE}", fontsize=11)
     fig.text(0.99, 0.005, "f > 0 resists increasing suit angle; hysteresis torque only "

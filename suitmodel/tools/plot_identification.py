@@ -7,9 +7,10 @@
          the reversal curve from alpha at beta) / 2, N m, over the Preisach triangle, with the
          measured reversal angles marked (the rest of the triangle is the fitted family's shape).
 
-Usage: plot_identification.py DIR NAME. A missing or malformed file is one `error:` line on
+Usage: plot_identification.py DIR NAME (--help). A missing or malformed file is one `error:` line on
 stderr and exit 1.
 """
+import argparse
 import csv
 import os
 import sys
@@ -100,11 +101,14 @@ def draw(folder, name):
 
 
 def main():
-    if len(sys.argv) != 3:
-        print("error: usage: plot_identification.py DIR NAME", file=sys.stderr)
-        return 1
+    parser = argparse.ArgumentParser(prog="plot_identification.py", description="Draws DIR/NAME_identification.png "
+                                     "from an identify_suit_joint output folder: the recorded and replayed torque "
+                                     "against angle, and the identified Everett surface.")
+    parser.add_argument("dir", metavar="DIR", help="the output folder of identify_suit_joint")
+    parser.add_argument("name", metavar="NAME", help="the joint's name, the prefix of its files (e.g. elbow)")
+    args = parser.parse_args()
     try:
-        draw(sys.argv[1], sys.argv[2])
+        draw(args.dir, args.name)
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1

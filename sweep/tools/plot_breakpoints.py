@@ -9,8 +9,9 @@ run failed. Findings 1 and 3 hold by
 construction (a rigid lower body does no work; the hand path fixes the rigid posture): their
 labels say so.
 
-usage: plot_breakpoints.py DIR
+usage: plot_breakpoints.py DIR (--help)
 """
+import argparse
 import csv
 import os
 import sys
@@ -29,10 +30,12 @@ def read(path):
 
 
 def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip().splitlines()[-1], file=sys.stderr)
-        return 2
-    folder = argv[1]
+    parser = argparse.ArgumentParser(prog="plot_breakpoints.py", description="Draws DIR/breakpoints.png from a "
+                                     "break-point search: per parameter group and finding, the multipliers where the "
+                                     "finding holds.")
+    parser.add_argument("dir", metavar="DIR", help="the output folder of emusim_sweep --breakpoints FILE --output DIR "
+                        "(breakpoints.csv, breakpoints_ranges.csv)")
+    folder = parser.parse_args(argv[1:]).dir
     try:
         rows = read(os.path.join(folder, "breakpoints.csv"))
         ranges = read(os.path.join(folder, "breakpoints_ranges.csv"))

@@ -179,8 +179,11 @@ def tornado(ax, figure, entries):
     ax.set_yticks(range(len(groups)))
     ax.set_yticklabels(groups, fontsize=7)
     ax.axvline(0, color="black", linewidth=0.8)
-    ax.set_xlabel("change from the baseline (%); blue: -X %, red: +X %", fontsize=8)
+    ax.set_xlabel("change from the baseline (%)", fontsize=8)
     ax.set_title(figure, fontsize=9)
+    from matplotlib.patches import Patch
+    ax.legend(handles=[Patch(color="tab:blue", label="parameter -X %"), Patch(color="tab:red", label="parameter +X %")],
+              fontsize=7, loc="lower right")
 
 
 def sensitivity_figures(folder, out):
@@ -209,6 +212,8 @@ def sensitivity_figures(folder, out):
             ax.set_visible(False)
         for ax, f in zip(axes.flat, sorted(totals, key=lambda f: CONDITIONS.index(f.split()[0]))):
             tornado(ax, f, by_figure[f])
+        fig.suptitle("one at a time: the change of each thesis total when one estimated group is set -X % or +X %",
+                     fontsize=10)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "tornado_totals.png"), dpi=70)
         plt.close(fig)

@@ -80,3 +80,7 @@ if(TARGET identify_suit_joint AND TARGET inverse_dynamics)
 endif()
 
 emusim_time_limits_here()
+
+# Issue 22: every plotting script has an argparse command line with --help.
+add_test(NAME examples.plot_scripts_have_help
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_scripts_help_test.sh ${PROJECT_SOURCE_DIR})

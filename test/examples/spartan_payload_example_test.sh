@@ -47,6 +47,33 @@ for t in "Table 4.1" "Table 4.2" "Table 4.3" "Qualitative findings" "Start: equi
          "The rigid elbow and the thesis's suit damping" "as printed"; do
   grep -q "$t" "$dir/study/report.md" || fail "report lacks $t"
 done
+# The headline (issue 22): five lines under the title; its count is the findings table's, its
+# premiums the Table 4.1 and 4.3 totals' (suited / unsuited); one premium form (x) throughout;
+# no "-0.0", no list ending in "; ", no temporary folder's name.
+python3 - "$dir/study/report.md" <<'PY' || fail "report headline"
+import re, sys
+lines = open(sys.argv[1]).read().splitlines()
+head = lines[2:7]
+assert all(l.startswith("- **") for l in head) and not lines[7].strip(), head
+findings = [l for l in lines if re.match(r"^\| (10|[1-9]) \|", l) and re.search(r"\| \*\*(not )?reproduced\*\* \|", l)]
+assert len(findings) == 10, len(findings)
+held = sum("| **reproduced** |" in l for l in findings)
+m = re.match(r"- \*\*(\d+) of 10 findings reproduced\*\*", head[0])
+assert m and int(m.group(1)) == held, (head[0], held)
+totals = [l for l in lines if l.startswith("| total |")]
+assert len(totals) == 2, totals
+for lower, row in zip(("rigid", "compliant"), totals):
+    cells = [c.strip() for c in row.strip().strip("|").split("|")]
+    ratio = float(cells[6]) / float(cells[5])  # from the two-decimal cells: within their rounding
+    assert cells[7].endswith("x") and abs(float(cells[7][:-1]) - ratio) <= 0.01 * ratio + 0.006, (cells, ratio)
+    assert f"{lower} total (Table" in head[3] and cells[7] in head[3], (head[3], cells[7])
+text = "\n".join(lines)
+assert not re.search(r"% \((un)?suited\)", text), "a premium in % (larger condition named)"
+neg0 = re.search(r"(?<![0-9.])-0(\.0+)?(?![0-9.])", text)
+assert not neg0, f"a negative zero: ...{text[max(0, neg0.start() - 40):neg0.end() + 10]}..."
+assert not re.search(r";\s*(\||$)", text, re.M), "a list ending in '; '"
+assert ".tmp-" not in text and ".emusim-staging-" not in text, "a temporary folder's name"
+PY
 for c in rigid_suited compliant_suited; do
   head -5 "$dir/study/$c/suit_joints.csv" | grep -q "^time_s,r_shoulder_suit_angle_deg," || fail "$c/suit_joints.csv header"
 done

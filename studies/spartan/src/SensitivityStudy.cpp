@@ -1,5 +1,7 @@
 #include "emusim/spartan/SensitivityStudy.h"
 
+#include "StudyReportSupport.h"
+
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/foundation/NumberFormat.h"
@@ -225,8 +227,8 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
         which = name;
       }
     }
-    std::snprintf(b, sizeof b, " %+.0f %% (%s) |\n", 100 * worst, which.empty() ? "-" : which.c_str());
-    md += r.variant.change == "baseline" ? std::string(" - |\n") : std::string(b);
+    md += r.variant.change == "baseline" ? std::string(" - |\n")
+                                         : " " + detail::fmtSigned(100 * worst, 0) + " % (" + (which.empty() ? "-" : which) + ") |\n";
   }
   md += "\n";
   // Diagnostic variants: what a finding that is not reproduced hinges on.
@@ -247,11 +249,13 @@ std::string sensitivityMarkdown(const SensitivitySummary& s) {
     const double tu = fig("compliant_unsuited total (Table 4.3) work_J"), ts = fig("compliant_suited total (Table 4.3) work_J");
     const double eu = fig("compliant_unsuited elbow work_J"), au = fig("compliant_unsuited ankle work_J"),
                  as = fig("compliant_suited ankle work_J");
-    std::snprintf(b, sizeof b, "| %s %s | %s | %+.1f, %+.1f, %+.1f | %.2f, %.2f | %.2f, %.0f %% | %.2f, %.2fx |\n",
-                  r.variant.group.c_str(), r.variant.change.c_str(), holds.c_str(),
-                  fig("compliant final knee angle suited - unsuited deg"), fig("compliant final hip angle suited - unsuited deg"),
-                  fig("compliant final ankle angle suited - unsuited deg"), tu, ts, eu, 100 * eu / tu, as, as / au);
-    md += b;
+    using detail::fmt;
+    using detail::fmtSigned;
+    md += "| " + r.variant.group + " " + r.variant.change + " | " + holds + " | " +
+          fmtSigned(fig("compliant final knee angle suited - unsuited deg")) + ", " +
+          fmtSigned(fig("compliant final hip angle suited - unsuited deg")) + ", " +
+          fmtSigned(fig("compliant final ankle angle suited - unsuited deg")) + " | " + fmt(tu) + ", " + fmt(ts) + " | " +
+          fmt(eu) + ", " + fmt(100 * eu / tu, 0) + " % | " + fmt(as) + ", " + detail::ratioText(as / au) + " |\n";
   }
   md += "\n";
   return md;

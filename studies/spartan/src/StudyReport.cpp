@@ -9,20 +9,41 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace emusim {
 namespace detail {
 
+std::string withoutNegativeZero(const std::string& text) {
+  // A value that rounds to zero is printed without a sign: "-0.00" and "+0" are "0.00" and "0".
+  if (!text.empty() && (text[0] == '-' || text[0] == '+') && std::strtod(text.c_str(), nullptr) == 0.0) return text.substr(1);
+  return text;
+}
+
 std::string fmt(double v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
+  return withoutNegativeZero(b);
+}
+
+std::string fmtSigned(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%+.*f", digits, v);
+  return withoutNegativeZero(b);
 }
 
 std::string sci(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.2e", v);
-  return b;
+  return withoutNegativeZero(b);
+}
+
+std::string ratioText(double ratio) { return fmt(ratio, std::abs(ratio) >= 10 ? 1 : 2) + "x"; }
+
+std::string joined(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
 }
 
 const ConditionOutcome* find(const std::vector<ConditionOutcome>& o, const std::string& lower, const std::string& suit) {
@@ -54,6 +75,8 @@ using detail::find;
 using detail::fmt;
 using detail::frameNear;
 using detail::joint;
+using detail::joined;
+using detail::ratioText;
 using detail::sci;
 using detail::work;
 
@@ -81,7 +104,7 @@ void addRigidFindings(const ConditionOutcome* ru, const ConditionOutcome* rs, st
   const double rtot = thesisTotalWork_J(*rs, "4.1") / std::max(thesisTotalWork_J(*ru, "4.1"), 1e-12);
   add(out, 2, "Rigid: the suit multiplies shoulder work (4.40 / 0.16 = 27.5x), elbow work (3.1x) and total work (5.65x) (Table 4.1, 5.2)",
       "suited/unsuited of each within a factor of 2 of the thesis's ratio",
-      "shoulder " + fmt(rsh, 1) + "x, elbow " + fmt(rel, 1) + "x, total " + fmt(rtot, 1) + "x",
+      "shoulder " + ratioText(rsh) + ", elbow " + ratioText(rel) + ", total " + ratioText(rtot),
       withinFactor2(rsh, 4.40 / 0.16) && withinFactor2(rel, 4.25 / 1.37) && withinFactor2(rtot, 8.65 / 1.53));
   double dq = 0;
   for (std::size_t k = 0; k < ru->joints.size(); ++k)
@@ -107,16 +130,16 @@ void addCompliantFindings(const ConditionOutcome* cu, const ConditionOutcome* cs
   const ConditionOutcome* c2[2] = {cu, cs};
   const std::size_t at = frameNear(cu->result->time_s, 0.805 * cu->result->time_s.back());  // the Table 4.2 instant
   bool pattern = true;
-  std::string ours;
+  std::vector<std::string> ours;
   for (const char* j : {"ankle", "knee", "hip", "shoulder", "elbow"}) {
     double peak[2];
     for (int k = 0; k < 2; ++k) peak[k] = std::abs(joint(*c2[k], j).torque_Nm[at]);
     const bool suitedLarger = peak[1] > peak[0];
     pattern = pattern && suitedLarger == (std::string(j) != "elbow");
-    ours += std::string(j) + (suitedLarger ? " S" : " U") + "; ";
+    ours.push_back(std::string(j) + (suitedLarger ? " S" : " U"));
   }
   add(out, 6, "Compliant: peak torques larger suited at ankle, knee, hip and shoulder, unsuited at the elbow (Table 4.2, 5.2)",
-      "which condition has the larger |torque| per joint at the Table 4.2 instant (S/U)", ours, pattern);
+      "which condition has the larger |torque| per joint at the Table 4.2 instant (S/U)", joined(ours, "; "), pattern);
   const double tu = thesisTotalWork_J(*cu, "4.3"), ts = thesisTotalWork_J(*cs, "4.3");
   add(out, 7, "Compliant: total work lower suited than unsuited (2.01 vs 2.55 J, Table 4.3)",
       "suited total < unsuited total (the six joints of Table 4.3)", fmt(ts, 2) + " vs " + fmt(tu, 2) + " J", ts < tu);
@@ -124,7 +147,7 @@ void addCompliantFindings(const ConditionOutcome* cu, const ConditionOutcome* cs
   const double ankleShare = work(*cs, "ankle") / std::max(ts, 1e-12);
   add(out, 8, "Compliant: suited ankle work about 3x unsuited (1.71 / 0.56 = 3.05x) and most of the suited work (85 %) (Table 4.3, 5.3)",
       "suited/unsuited ankle work within a factor of 2 of 3.05 and the ankle's share of suited work within a factor of 2 of 85 %",
-      fmt(ankleRatio, 2) + "x, share " + fmt(100 * ankleShare, 0) + " %",
+      ratioText(ankleRatio) + ", share " + fmt(100 * ankleShare, 0) + " %",
       withinFactor2(ankleRatio, 1.71 / 0.56) && withinFactor2(ankleShare, 0.85));
   const double elbowShare = work(*cu, "elbow") / std::max(tu, 1e-12);
   add(out, 9, "Compliant, unsuited: the elbow does most of the work (60 %) (5.3)",
@@ -168,9 +191,8 @@ double thesisTotalWork_J(const ConditionOutcome& c, const std::string& table) {
 }
 
 std::string premiumText(double suited, double unsuited, double threshold) {
-  const double larger = std::max(suited, unsuited), smaller = std::min(suited, unsuited);
-  if (!(std::abs(smaller) >= threshold)) return "--";
-  return fmt(100.0 * (larger - smaller) / std::abs(smaller), 0) + " % (" + (suited >= unsuited ? "suited" : "unsuited") + ")";
+  if (!(std::abs(suited) >= threshold) || !(std::abs(unsuited) >= threshold)) return "--";
+  return detail::ratioText(suited / unsuited);
 }
 
 StartUpCheck checkStartUp(const ConditionOutcome& c, double window_s, double floor_Nm) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 
 namespace emusim {
 namespace {
@@ -16,9 +17,10 @@ namespace {
 using detail::find;
 using detail::fmt;
 using detail::frameNear;
-using detail::joint;
+using detail::joined;
 using detail::sci;
 using detail::work;
+using detail::joint;
 
 // Integral of c * thetadot^2 dt of one suit joint (trapezoidal over the frames).
 double dampingWork_J(const TaskResult& r, std::size_t j) {
@@ -50,7 +52,7 @@ void appendWorkTable(std::string& md, const std::vector<ConditionOutcome>& outco
     return;
   }
   md += "| joint | thesis unsuited (J) | thesis suited (J) | thesis premium as printed | that premium checked | "
-        "emusim unsuited (J) | emusim suited (J) | emusim premium |\n|---|---:|---:|---:|---|---:|---:|---:|\n";
+        "emusim unsuited (J) | emusim suited (J) | emusim premium, suited / unsuited |\n|---|---:|---:|---:|---|---:|---:|---:|\n";
   const auto t = thesisWork.textColumn("table"), j = thesisWork.textColumn("joint");
   const auto tu = thesisWork.column("unsuited_work_J"), ts = thesisWork.column("suited_work_J");
   const auto printed = thesisWork.textColumn("premium_as_printed"), note = thesisWork.textColumn("consistency");
@@ -67,9 +69,10 @@ void appendWorkTable(std::string& md, const std::vector<ConditionOutcome>& outco
           fmt(work(*s, "lumbar")) + " | " + premiumText(work(*s, "lumbar"), work(*u, "lumbar"), kPremiumBaseThreshold_J) + " |\n";
   md += "\nWork = integral of |tau * qdot| dt, right side, sagittal flexion coordinate. Total = " +
         std::string(table == "4.1" ? "shoulder + elbow" : "ankle + knee + hip + shoulder + elbow + wrist") +
-        ", the joints the thesis's total sums. emusim premium = (larger - smaller) / smaller, the larger condition "
-        "named; \"--\" where the smaller value is below " + fmt(kPremiumBaseThreshold_J) + " J (the thesis's printed "
-        "resolution).\n\n";
+        ", the joints the thesis's total sums. emusim premium = suited / unsuited work, a ratio (1x: none; below 1x the "
+        "suited condition does less work), the one form of a premium in this report; \"--\" where either value is below " +
+        fmt(kPremiumBaseThreshold_J) + " J (the thesis's printed resolution). The thesis's premiums are quoted as printed "
+        "(in %), the column beside them says what each is.\n\n";
 }
 
 // Why the work is integral |P| dt: the signed and unsigned work of the rigid unsuited elbow.
@@ -108,7 +111,8 @@ void appendTable42(std::string& md, const CsvTable& diff, const ConditionOutcome
     const auto& times = cu->result->time_s;
     const std::size_t best = frameNear(times, 0.805 * times.back());
     md += "Both at t = " + fmt(times[best]) + " s, the thesis's instant of peak differential (t = 8.05 s, deceleration); "
-          "differential = (larger - smaller) / smaller of |torque|, \"--\" where the smaller is below 0.01 N m.\n\n";
+          "differential = (larger - smaller) / smaller of |torque| in %, as the thesis gives it (a torque differential, not a "
+          "work premium), \"--\" where the smaller is below 0.01 N m.\n\n";
     md += "| joint | thesis larger | thesis differential | emusim larger | emusim differential | emusim unsuited (N m) | "
           "emusim suited (N m) |\n|---|---|---:|---|---:|---:|---:|\n";
     const auto dj = diff.textColumn("joint"), dl = diff.textColumn("larger_condition");
@@ -204,13 +208,14 @@ void appendStartUp(std::string& md, const std::vector<ConditionOutcome>& outcome
   md += "\n";
   for (const ConditionOutcome* c : {cu, cs}) {
     if (!c) continue;
-    md += "Start posture, " + c->lowerBody + " " + c->suit + " (right side, deg; thesis -> emusim start): ";
+    std::vector<std::string> items;
     for (const JointSummary& j : c->joints) {
       const std::size_t i = coordinateIndex(*c->result, j.coordinate);
       const double shift = c->result->startShift_rad.empty() ? 0.0 : c->result->startShift_rad[i] * kDegPerRad;
-      md += j.joint + " " + fmt(j.initialAngle_deg - shift, 1) + " -> " + fmt(j.initialAngle_deg, 1) + "; ";
+      items.push_back(j.joint + " " + fmt(j.initialAngle_deg - shift, 1) + " -> " + fmt(j.initialAngle_deg, 1));
     }
-    md += "\n\n";
+    md += "Start posture, " + c->lowerBody + " " + c->suit + " (right side, deg; thesis -> emusim start): " +
+          joined(items, "; ") + ".\n\n";
   }
 }
 
@@ -296,6 +301,86 @@ void appendDiscussion(std::string& md) {
         "comparisons start from a different arm posture than the thesis's (section above).\n";
 }
 
+// "#2, #5" of the numbers, or "none".
+std::string numberList(const std::vector<int>& numbers) {
+  std::vector<std::string> items;
+  for (int n : numbers) items.push_back("#" + std::to_string(n));
+  return items.empty() ? std::string("none") : joined(items, ", ");
+}
+
+// The thesis's total work of one table and suit, as printed (spartan_thesis_work.csv), or NaN.
+double thesisTotal_J(const CsvTable& thesisWork, const std::string& table, const std::string& suit) {
+  const auto t = thesisWork.textColumn("table"), j = thesisWork.textColumn("joint");
+  const auto v = thesisWork.column(suit == "suited" ? "suited_work_J" : "unsuited_work_J");
+  for (std::size_t r = 0; r < thesisWork.rowCount(); ++r)
+    if (t[r] == table && j[r] == "total") return v[r];
+  return std::nan("");
+}
+
+// The five-line headline: how many findings are reproduced, how robust they are, what they rest on,
+// the suit's premium of the two totals and the premium form. From the same findings and totals as
+// the body below.
+void appendHeadline(std::string& md, const std::vector<ConditionOutcome>& outcomes, const CsvTable& thesisWork,
+                    const SensitivitySummary* sensitivity, const StudyBreakPoints* breakPoints) {
+  const std::vector<Finding> findings = evaluateFindings(outcomes);
+  std::vector<int> held, failed;
+  for (const Finding& f : findings) (f.holds ? held : failed).push_back(f.number);
+  md += "- **" + std::to_string(held.size()) + " of " + std::to_string(findings.size()) + " findings reproduced**" +
+        (findings.size() == 10 ? std::string() : " (of those whose conditions ran; all four conditions give 10)") +
+        ": " + numberList(held) + "; not reproduced: " + numberList(failed) + " (the findings section).\n";
+  if (sensitivity) {
+    std::vector<int> robust, fragile;
+    for (int n : held) (findingRobustness(*sensitivity, n) == Robustness::Robust ? robust : fragile).push_back(n);
+    md += "- **How robust**: with every estimated group at -/+" +
+          std::to_string(static_cast<int>(std::lround(100 * sensitivity->fraction))) + " %, " + std::to_string(robust.size()) +
+          " of the " + std::to_string(held.size()) + " reproduced hold in every variant (" + numberList(robust) +
+          "); fragile: " + numberList(fragile) + ".\n";
+  } else if (breakPoints) {
+    std::vector<int> atBaseline;
+    for (int n : held)
+      if (holdsAtBaseline(*breakPoints, n)) atBaseline.push_back(n);
+    md += "- **How robust**: where each finding breaks, as multipliers of each estimated group, is in the findings "
+          "section (break points); " + std::to_string(atBaseline.size()) + " of the " + std::to_string(held.size()) +
+          " reproduced hold there at the shipped values.\n";
+  } else {
+    md += "- **How robust**: not measured in this run (spartan_payload --sensitivity, or --breakpoints BPDIR).\n";
+  }
+  // Findings 2 and 4-8, 10 compare suited with unsuited; 4-10 need the compliant (passive) lower body.
+  std::vector<int> suit, passive, neither;
+  for (int n : held) {
+    const bool s = n == 2 || (n >= 4 && n <= 8) || n == 10, p = n >= 4;
+    if (s) suit.push_back(n);
+    if (p) passive.push_back(n);
+    if (!s && !p) neither.push_back(n);
+  }
+  md += "- **Rests on estimates**: of the reproduced, " + numberList(suit) + " compare suited with unsuited, so rest on "
+        "the placeholder suit loops [E]; " + numberList(passive) + " rest on the estimated passive joints [E] (compliant "
+        "lower body); " + numberList(neither) + " on neither (the discussion at the end).\n";
+  std::vector<std::string> premiums;
+  for (const auto& [table, lower] : {std::pair<std::string, std::string>{"4.1", "rigid"}, {"4.3", "compliant"}}) {
+    const ConditionOutcome* u = find(outcomes, lower, "unsuited");
+    const ConditionOutcome* s = find(outcomes, lower, "suited");
+    if (!u || !s) continue;
+    const double tu = thesisTotal_J(thesisWork, table, "unsuited"), ts = thesisTotal_J(thesisWork, table, "suited");
+    premiums.push_back(lower + " total (Table " + table + ") " +
+                       premiumText(thesisTotalWork_J(*s, table), thesisTotalWork_J(*u, table), kPremiumBaseThreshold_J) +
+                       " against the thesis's " + premiumText(ts, tu, kPremiumBaseThreshold_J));
+  }
+  md += "- **The suit's premium**: " + (premiums.empty() ? std::string("not formed (needs both conditions of a lower body)")
+                                                          : joined(premiums, "; ")) + ".\n";
+  md += "- **One premium form**: a premium is the ratio suited / unsuited work (x; 1x: none) throughout; the thesis's own "
+        "premiums are quoted as printed (%), and Table 4.2's torque differentials are in % as the thesis gives them.\n\n";
+}
+
+// The final paths of folders that were built under a temporary name and then renamed: a sweep's
+// DIR.tmp-PID and runs/<id>.tmp-PID-TID, an emusim output's .NAME.emusim-staging-PID. Text copied
+// from such a folder's files (e.g. a failed run's error in breakpoints.md) names the final one.
+std::string withFinalPaths(const std::string& md) {
+  static const std::regex tmp(R"(\.tmp-(old-)?[0-9]+(-[0-9]+)?)");
+  static const std::regex staging(R"((^|[/\s(`'"])\.([^/\s]+)\.emusim-staging-[0-9]+)");
+  return std::regex_replace(std::regex_replace(md, tmp, ""), staging, "$1$2");
+}
+
 }  // namespace
 
 std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, const std::string& thesisWorkCsv,
@@ -304,7 +389,9 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
                                 const std::string& leadingSections, const StudyBreakPoints* breakPoints) {
   const CsvTable thesisWork = CsvTable::readFile(thesisWorkCsv);
   const CsvTable diff = CsvTable::readFile(thesisDifferentialCsv);
-  std::string md = "# Spartan payload study: emusim against the thesis\n\n" + setupText + "\n";
+  std::string md = "# Spartan payload study: emusim against the thesis\n\n";
+  appendHeadline(md, outcomes, thesisWork, sensitivity, breakPoints);
+  md += setupText + "\n";
   md += "> The suit's elbow, shoulder and knee loops are **placeholder estimates** (models/emu/*.csv), "
         "and every passive-joint stiffness and damping is an estimate (models/astronaut). Every suited number below "
         "rests on them; the sensitivity section says how much each finding depends on them.\n\n";
@@ -329,7 +416,7 @@ std::string studyReportMarkdown(const std::vector<ConditionOutcome>& outcomes, c
   if (rs) appendRigidElbowDamping(md, thesisWork, *rs);
   appendSelfChecks(md, outcomes);
   appendDiscussion(md);
-  return md;
+  return withFinalPaths(md);
 }
 
 }  // namespace emusim

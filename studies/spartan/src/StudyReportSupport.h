@@ -11,8 +11,15 @@
 namespace emusim {
 namespace detail {
 
-std::string fmt(double v, int digits = 2);  // fixed, `digits` decimals
-std::string sci(double v);                  // %.2e: self-checks, small numbers stay visible
+// Every number of the report: a value that rounds to zero is printed without a sign (no "-0.0").
+std::string withoutNegativeZero(const std::string& text);
+std::string fmt(double v, int digits = 2);        // fixed, `digits` decimals
+std::string fmtSigned(double v, int digits = 1);  // fixed with a sign ("+1.5", "-0.3"; zero: "0.0")
+std::string sci(double v);                        // %.2e: self-checks, small numbers stay visible
+// A ratio, the report's one form of a premium: "14.8x" (1 decimal from 10 on, else 2: "1.89x").
+std::string ratioText(double ratio);
+// The items with `separator` between them (none after the last).
+std::string joined(const std::vector<std::string>& items, const std::string& separator);
 
 // The outcome of one condition, or null if it did not run.
 const ConditionOutcome* find(const std::vector<ConditionOutcome>& o, const std::string& lower, const std::string& suit);

@@ -39,7 +39,8 @@ double thesisTotalWork_J(const ConditionOutcome& outcome, const std::string& tab
 
 // Below this the premium of a work value is not formed ("--"): the thesis prints work to 0.01 J.
 constexpr double kPremiumBaseThreshold_J = 0.01;
-// Premium (larger - smaller) / smaller in percent with the larger condition named, or "--".
+// The suit's premium, the report's one form of it: the ratio suited / unsuited ("14.8x"; below 1x
+// the suited condition does less work), or "--" if either value is below the threshold.
 std::string premiumText(double suited, double unsuited, double threshold);
 
 // Start-up evidence of one condition: the largest |joint torque| over all coordinates in the
