@@ -120,6 +120,17 @@ def driven_body(task, path):
     return None  # a plugin's body: its recorded points are drawn as marks
 
 
+def motion_duration(task):
+    """The driven motion's duration (s) from the task file, or None: the instants drawn span it."""
+    for name in ("path_duration", "pull_duration", "turn_duration"):
+        if task and name in task:
+            try:
+                return float(task[name])
+            except ValueError:
+                raise InputError(f"parameter {name} is not a number: '{task[name]}'")
+    return None
+
+
 def load(out, task_path):
     path = os.path.join(out, "summary.csv")
     header, rows = read_csv(path)
@@ -132,6 +143,7 @@ def load(out, task_path):
     top = sorted(by, key=lambda n: -max(by[n].values()))[:TOP]
     task = read_task(task_path) if task_path else None
     body = driven_body(task, task_path)
+    duration = motion_duration(task)
     data = {}
     for c in conditions:
         sto = os.path.join(out, c, "inverse_dynamics.sto")
@@ -154,7 +166,7 @@ def load(out, task_path):
         pts = {n: tuple(column(sp, sh, sr, f"{n}_{a}_m") for a in "xyz") for n in names}
         data[c] = {"t": t, "torques": torques, "points": pts, "point_t": column(sp, sh, sr, "time_s")}
     name = os.path.splitext(os.path.basename(task_path))[0] if task_path else os.path.basename(os.path.abspath(out))
-    return {"name": name, "conditions": conditions, "by": by, "top": top, "data": data, "body": body,
+    return {"name": name, "duration": duration, "conditions": conditions, "by": by, "top": top, "data": data, "body": body,
             "task_path": task_path}
 
 
@@ -236,7 +248,7 @@ def draw_body(ax, body, pts, frames, view, shades):
     a, b = view
     marks = [p for p in pts if p not in HUMAN and not p.startswith(("r_hand", "l_hand"))]
     for p in marks:  # every other recorded point (the body's centre, the knob): its path and marks
-        ax.plot([pts[p][a][k] for k in frames], [pts[p][b][k] for k in frames], color=BODY_COLOUR, linewidth=0.6)
+        ax.plot(pts[p][a], pts[p][b], color=BODY_COLOUR, linewidth=0.6)  # every sample: the knob's arc
         for j, k in enumerate(frames):
             ax.plot(pts[p][a][k], pts[p][b][k], "o" if p != "knob" else "D", color=shades[j], markersize=3.5,
                     markeredgecolor=BODY_COLOUR)
@@ -269,7 +281,12 @@ def draw_stick(plt, fig_dir, d):
     times = None
     for row, c in enumerate(conditions):
         pts, n = data[c]["points"], len(data[c]["point_t"])
-        frames = [round(i * (n - 1) / (INSTANTS - 1)) for i in range(INSTANTS)]
+        t = data[c]["point_t"]
+        if d["duration"] and t[0] < d["duration"] < t[-1]:  # the motion at four instants, then the end of the record
+            frames = [min(range(n), key=lambda k: abs(t[k] - i * d["duration"] / (INSTANTS - 2))) for i in range(INSTANTS - 1)]
+            frames.append(n - 1)
+        else:
+            frames = [round(i * (n - 1) / (INSTANTS - 1)) for i in range(INSTANTS)]
         times = [data[c]["point_t"][k] for k in frames]
         shades = [(0.75 - 0.75 * j / (INSTANTS - 1),) * 2 + (1.0 - 0.3 * j / (INSTANTS - 1),) for j in range(INSTANTS)]
         for col, (a, b, title, xlabel) in enumerate(views):
@@ -309,7 +326,9 @@ def draw_stick(plt, fig_dir, d):
                               label=f"{p.replace('_', ' ')} (its path)"))
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=7, frameon=False)
     note = "" if body is not None or not marks else "\n(no task file given: the driven body is drawn as its recorded point)"
-    fig.suptitle(f"{d['name']}: the astronaut and the driven body at {INSTANTS} instants{note}", fontsize=10)
+    span = (f"4 instants of the {d['duration']:g} s motion and the end of the record" if d["duration"] and
+            times[-2] < times[-1] else f"{INSTANTS} instants")
+    fig.suptitle(f"{d['name']}: the astronaut and the driven body at {span}, light to dark{note}", fontsize=10)
     fig.tight_layout(rect=(0, 1.1 / (3.6 * len(conditions) + 1.4), 1, 0.98))
     fig.savefig(os.path.join(fig_dir, "figure_stick.png"), dpi=80)
     plt.close(fig)

@@ -1,4 +1,4 @@
-// StudyReport: the totals sum the thesis's joints, premiums on a near-zero base are not formed.
+// StudyReport: the totals sum the thesis's joints; premiums are ratios, none on a near-zero value.
 #include "emusim/foundation/Error.h"
 #include "emusim/spartan/StudyReport.h"
 
@@ -35,10 +35,13 @@ TEST_CASE("The report's totals sum exactly the joints the thesis's tables sum") 
   CHECK(thesisTotalWork_J(s, "4.3") == Approx(2.01).margin(1e-12));
 }
 
-TEST_CASE("Premiums: one documented formula, none on a base below the threshold") {
-  CHECK(premiumText(4.40, 0.16, kPremiumBaseThreshold_J) == "2650 % (suited)");  // (4.40 - 0.16) / 0.16
-  CHECK(premiumText(0.06, 1.53, kPremiumBaseThreshold_J) == "2450 % (unsuited)");
-  CHECK(premiumText(1.0, 0.009, kPremiumBaseThreshold_J) == "--");
+TEST_CASE("Premiums: one form, the ratio suited / unsuited, none on a value below the threshold") {
+  CHECK(premiumText(4.40, 0.16, kPremiumBaseThreshold_J) == "27.5x");  // 4.40 / 0.16: from 10x on, one decimal
+  CHECK(premiumText(8.65, 1.53, kPremiumBaseThreshold_J) == "5.65x");  // below 10x, two decimals
+  CHECK(premiumText(0.06, 1.53, kPremiumBaseThreshold_J) == "0.04x");  // the suited condition does less work
+  CHECK(premiumText(1.0, 1.0, kPremiumBaseThreshold_J) == "1.00x");
+  CHECK(premiumText(1.0, 0.009, kPremiumBaseThreshold_J) == "--");      // unsuited below the thesis's 0.01 J
+  CHECK(premiumText(0.009, 1.0, kPremiumBaseThreshold_J) == "--");      // suited below it
   CHECK(premiumText(0.0, 0.0, kPremiumBaseThreshold_J) == "--");
-  CHECK(premiumText(1.0, 0.01, kPremiumBaseThreshold_J) == "9900 % (suited)");
+  CHECK(premiumText(1.0, 0.01, kPremiumBaseThreshold_J) == "100.0x");  // at the threshold: formed
 }
