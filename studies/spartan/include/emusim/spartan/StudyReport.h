@@ -1,5 +1,7 @@
 #pragma once
-// report.md of the payload study: the thesis's Tables 4.1-4.3 with its values as printed and
+// report.md of the payload study. It opens with a five-line headline (findings reproduced, how
+// robust, what rests on estimates, the suit's premium of the two totals, the premium form), from
+// the same findings and totals as the body; then the thesis's Tables 4.1-4.3 with its values as printed and
 // ours side by side, each qualitative finding of its sections 4.2 and 5.2-5.3 tested by a stated
 // rule, the start-up evidence, and a discussion of what rests on which estimate. Optionally the
 // sensitivity of every finding to the estimated parameters (SensitivityStudy.h).
