@@ -325,7 +325,8 @@ def draw_stick(plt, fig_dir, d):
         handles.append(Line2D([], [], color=BODY_COLOUR, marker="D" if p == "knob" else "o", markersize=4,
                               label=f"{p.replace('_', ' ')} (its path)"))
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=7, frameon=False)
-    note = "" if body is not None or not marks else "\n(no task file given: the driven body is drawn as its recorded point)"
+    note = ("\n(no task file given: the driven body is drawn as its recorded point)" if d["task_path"] is None and marks
+            else "")
     span = (f"4 instants of the {d['duration']:g} s motion and the end of the record" if d["duration"] and
             times[-2] < times[-1] else f"{INSTANTS} instants")
     fig.suptitle(f"{d['name']}: the astronaut and the driven body at {span}, light to dark{note}", fontsize=10)
