@@ -329,7 +329,7 @@ def draw_stick(plt, fig_dir, d):
             else "")
     span = (f"4 instants of the {d['duration']:g} s motion and the end of the record" if d["duration"] and
             times[-2] < times[-1] else f"{INSTANTS} instants")
-    fig.suptitle(f"{d['name']}: the astronaut and the driven body at {span}, light to dark{note}", fontsize=10)
+    fig.suptitle(f"{d['name']}: the astronaut and the driven body\nat {span}, light to dark{note}", fontsize=10)
     fig.tight_layout(rect=(0, 1.1 / (3.6 * len(conditions) + 1.4), 1, 0.98))
     fig.savefig(os.path.join(fig_dir, "figure_stick.png"), dpi=80)
     plt.close(fig)
