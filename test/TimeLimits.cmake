@@ -59,6 +59,7 @@ set(EMUSIM_TIME_LIMITS
   "examples.spartan_payload_sensitivity|58|240"
   "examples.plot_spartan_payload_fixture|1.2|30"
   "examples.plot_spartan_payload_fixture_missing_column|0.1|30"
+  "examples.plot_scripts_have_help|21|90"
   "examples.emusim_task_files|56|240"
   "examples.emusim_task_handwheel|103|420"
   "examples.spartan_payload_same_numbers_as_before_the_framework|6.7|30"
@@ -75,6 +76,7 @@ set(EMUSIM_TIME_LIMITS
   "sweep.breakpoints_agree_with_direct_runs|45|180"
   "sweep.breakpoints_slurm_equal_local_and_resume|45|180"
   "sweep.plugin_sweep_on_slurm_equals_local|18|180"
+  "sweep.plot_one_parameter_sweep|22|90"
   # plugin (examples/plugin against the installed package)
   "plugin.example_builds_against_the_installed_package|19.2|80"
   "plugin.emusim_task_and_the_direct_program_agree|4.5|30"

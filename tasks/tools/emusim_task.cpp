@@ -122,9 +122,11 @@ Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
 // A shipped task's name, or a path.
 std::string taskPath(const std::string& task) { return emusim::shippedFileOrPath("--task", task, "tasks", "task"); }
 
-// Runs plot_task.py (beside this program) on the output folder; its error line is passed on.
-void drawFigures(const std::string& folder) {
-  emusim::runPythonScript(emusim::scriptBesideProgram("plot_task.py"), {folder}, "nothing written (use --no-figures to skip the figures)");
+// Runs plot_task.py (beside this program) on the output folder; the task file gives the driven body's
+// size to draw. Its error line is passed on.
+void drawFigures(const std::string& folder, const std::string& taskFile) {
+  emusim::runPythonScript(emusim::scriptBesideProgram("plot_task.py"), {folder, "--task", taskFile},
+                          "nothing written (use --no-figures to skip the figures)");
 }
 
 // Per condition and coordinate: the work of the net joint torque and of its active and passive
@@ -249,7 +251,7 @@ int run(int argc, char** argv) {
   }
   emusim::writeFileAtomically(out.path("summary.csv"), summary);
   emusim::writeFileAtomically(out.path("checks.csv"), checks);
-  if (a.figures) drawFigures(out.stagingFolder().string());
+  if (a.figures) drawFigures(out.stagingFolder().string(), def.file);
   out.commit();
   // The summary for people (ConsoleTable's rounding); the CSVs hold the full-precision numbers.
   std::cout << "\n" << emusim::conditionSummaryTable(emusim::summarizeConditions(runs)).text() << "\n";

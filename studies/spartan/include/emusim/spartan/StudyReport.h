@@ -1,5 +1,7 @@
 #pragma once
-// report.md of the payload study: the thesis's Tables 4.1-4.3 with its values as printed and
+// report.md of the payload study. It opens with a five-line headline (findings reproduced, how
+// robust, what rests on estimates, the suit's premium of the two totals, the premium form), from
+// the same findings and totals as the body; then the thesis's Tables 4.1-4.3 with its values as printed and
 // ours side by side, each qualitative finding of its sections 4.2 and 5.2-5.3 tested by a stated
 // rule, the start-up evidence, and a discussion of what rests on which estimate. Optionally the
 // sensitivity of every finding to the estimated parameters (SensitivityStudy.h).
@@ -39,7 +41,8 @@ double thesisTotalWork_J(const ConditionOutcome& outcome, const std::string& tab
 
 // Below this the premium of a work value is not formed ("--"): the thesis prints work to 0.01 J.
 constexpr double kPremiumBaseThreshold_J = 0.01;
-// Premium (larger - smaller) / smaller in percent with the larger condition named, or "--".
+// The suit's premium, the report's one form of it: the ratio suited / unsuited ("14.8x"; below 1x
+// the suited condition does less work), or "--" if either value is below the threshold.
 std::string premiumText(double suited, double unsuited, double threshold);
 
 // Start-up evidence of one condition: the largest |joint torque| over all coordinates in the
