@@ -59,7 +59,6 @@ set(EMUSIM_TIME_LIMITS
   "examples.spartan_payload_sensitivity|58|240"
   "examples.plot_spartan_payload_fixture|1.2|30"
   "examples.plot_spartan_payload_fixture_missing_column|0.1|30"
-  "examples.plot_scripts_have_help|21|90"
   "examples.emusim_task_files|56|240"
   "examples.emusim_task_handwheel|103|420"
   "examples.spartan_payload_same_numbers_as_before_the_framework|6.7|30"

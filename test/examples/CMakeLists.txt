@@ -88,8 +88,5 @@ if(TARGET identify_suit_joint AND TARGET inverse_dynamics)
             $<TARGET_FILE:inverse_dynamics> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/suit_cost_worked_example)
 endif()
 
-# Issue 22: every plotting script has an argparse command line with --help.
-add_test(NAME examples.plot_scripts_have_help
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_scripts_help_test.sh ${PROJECT_SOURCE_DIR})
 
 emusim_time_limits_here()

@@ -4,7 +4,8 @@ every Catch2 case runs under CTest.
 
 Usage: check_time_limits.py CTEST BUILD_DIR TEST_SOURCE_DIR. Lists the tests with
 `ctest --show-only=json-v1` (Catch2 cases included) and fails naming each test without a
-TIMEOUT, or with one above 600 s times EMUSIM_TEST_TIME_SCALE (the longest limit of the table).
+TIMEOUT, or with one above 3000 s times EMUSIM_TEST_TIME_SCALE (the longest limit of the table: the
+install test that builds the whole project in a fresh copy of the source).
 It also fails naming each TEST_CASE whose name holds a ';': catch_discover_tests splits such a
 name into two CTest tests that each match no case, run nothing and pass (six cases, the
 passivity test among them, never ran that way).
@@ -30,7 +31,7 @@ def main():
     for t in tests:
         props = {p["name"]: p["value"] for p in t.get("properties", [])}
         limit = props.get("TIMEOUT")
-        if limit is None or not 0 < float(limit) <= 600 * scale:
+        if limit is None or not 0 < float(limit) <= 3000 * scale:
             bad.append(f"{t['name']}: TIMEOUT {limit}")
     split = []
     for path in glob.glob(f"{sys.argv[3]}/**/*.cpp", recursive=True):

@@ -45,7 +45,7 @@ set_tests_properties(sweep.breakpoints_agree_with_direct_runs PROPERTIES LABELS 
 # Issue 22: plot_sweep.py draws a one-parameter sweep (lines per condition, the premium beside),
 # and a folder with nothing to draw leaves no figures/ folder.
 add_test(NAME sweep.plot_one_parameter_sweep
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_one_parameter_sweep_test.sh $<TARGET_FILE:emusim_sweep_tool>
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_one_parameter_sweep_test.sh $<TARGET_FILE:emusim_sweep>
           ${PROJECT_SOURCE_DIR}/sweep/tools/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plot_one)
 
 emusim_time_limits_here()
