@@ -32,9 +32,9 @@ set_tests_properties(foundation.install_tree_consumer_builds_and_runs
 emusim_add_test(foundation_tests SOURCES model_files_test.cpp output_folder_test.cpp text_tables_last_line_test.cpp
   DEPENDS emusim::foundation emusim::suitmodel emusim::humanmodel)
 
-# Every ```cpp block of README.md is a snippet file of test/consumer/snippets, verbatim.
+# Every ```cpp block of README.md and docs/**/*.md is a snippet file of test/consumer/snippets, verbatim.
 add_test(NAME foundation.readme_snippets_match_their_files
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}/README.md
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/test/consumer/snippets)
 
 # Every test has a time limit (test/TimeLimits.cmake), Catch2 cases included, and no Catch2
