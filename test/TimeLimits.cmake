@@ -88,6 +88,17 @@ set(EMUSIM_TIME_LIMITS
   "fuzz.dynamometer: seeds and regression inputs replay cleanly|0.1|30"
   "fuzz.task_file: seeds and regression inputs replay cleanly|0.1|30"
   "bench.preisach_benchmark_runs|0.1|30"
+  # docs (test/docs: links, the README's length, the command blocks run as written)
+  "docs.links_hold|0.1|30"
+  "docs.link_checker_fails_on_a_broken_link|0.1|30"
+  "docs.readme_at_most_250_lines|0.1|30"
+  "docs.commands_run_by_tests|0.2|30"
+  "docs.run.tool_help|0.1|30"
+  "docs.run.guide_task_types|0.1|30"
+  "docs.run.readme_task|20|80"
+  "docs.run.suit_cost|5|30"
+  "docs.run.sweeps|200|800"
+  "docs.run.break_points|200|800"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

@@ -1,0 +1,60 @@
+# The documentation is checked like code: README.md and docs/**/*.md.
+# - docs.links_hold: every relative link and #anchor resolves, every page is reachable;
+# - docs.link_checker_fails_on_a_broken_link: the same checker on a fixture with faults;
+# - docs.readme_at_most_250_lines: the README stays one screen;
+# - docs.commands_run_by_tests: every ```sh block is marked, and each marked block is run by the
+#   docs.run.* test it names (below), which extracts it from the page and runs it as written.
+# (The ```cpp blocks: foundation.readme_snippets_match_their_files.)
+set(docs_checker ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py)
+add_test(NAME docs.links_hold COMMAND /usr/bin/python3 ${docs_checker} ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.link_checker_fails_on_a_broken_link
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links_fixture_test.sh ${docs_checker}
+    ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_links)
+add_test(NAME docs.readme_at_most_250_lines
+  COMMAND /usr/bin/python3 ${docs_checker} --max-lines 250 ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME docs.commands_run_by_tests
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR})
+
+# emusim_doc_block(NAME PAGES page... [LABELS label...] [NEEDS target...]): the CTest docs.run.NAME
+# runs every block marked <!-- run-by-test: docs.run.NAME --> of the pages, in order, in one
+# scratch folder. Only where the programs it needs are built.
+function(emusim_doc_block name)
+  cmake_parse_arguments(ARG "" "" "PAGES;LABELS;NEEDS" ${ARGN})
+  foreach(target ${ARG_NEEDS})
+    if(NOT TARGET ${target})
+      return()
+    endif()
+  endforeach()
+  set(pages)
+  foreach(page ${ARG_PAGES})
+    list(APPEND pages ${PROJECT_SOURCE_DIR}/${page})
+  endforeach()
+  set(test docs.run.${name})
+  add_test(NAME ${test}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_block.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/${name} ${test} ${pages})
+  emusim_time_limit(${test} limit)
+  set_tests_properties(${test} PROPERTIES TIMEOUT ${limit})
+  if(ARG_LABELS)
+    set_tests_properties(${test} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
+endfunction()
+
+emusim_doc_block(tool_help
+  PAGES docs/tools/emusim_task.md docs/tools/inverse_dynamics.md docs/tools/emusim_sweep.md
+        docs/tools/spartan_payload.md docs/tools/identify_suit_joint.md docs/tools/hysteresis_trace.md
+        docs/tools/elbow_hysteresis_test.md
+  NEEDS emusim_task inverse_dynamics emusim_sweep_tool spartan_payload identify_suit_joint
+        hysteresis_trace elbow_hysteresis_test)
+emusim_doc_block(guide_task_types PAGES docs/guide.md NEEDS emusim_task)
+emusim_doc_block(readme_task PAGES README.md docs/work-split.md NEEDS emusim_task)
+emusim_doc_block(suit_cost
+  PAGES docs/tools/identify_suit_joint.md docs/tools/inverse_dynamics.md README.md
+  NEEDS identify_suit_joint inverse_dynamics)
+# The shipped sweeps and the break-point search take minutes: label long, as their own tests.
+emusim_doc_block(sweeps PAGES docs/tools/emusim_sweep.md docs/sweep-studies.md LABELS long
+  NEEDS emusim_sweep_tool)
+emusim_doc_block(break_points PAGES docs/break-points.md docs/spartan-results.md LABELS long
+  NEEDS emusim_sweep_tool spartan_payload)
+emusim_time_limits_here()
