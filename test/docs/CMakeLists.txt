@@ -1,6 +1,8 @@
 # The documentation is checked like code: README.md and docs/**/*.md.
 # - docs.links_hold: every relative link and #anchor resolves, every page is reachable;
 # - docs.link_checker_fails_on_a_broken_link: the same checker on a fixture with faults;
+# - docs.command_checks_fail_on_the_fixture: the command checker and the runner on a fixture with
+#   an unmarked block, a block without a language, a marker naming no test and a failing command;
 # - docs.readme_at_most_250_lines: the README stays one screen;
 # - docs.commands_run_by_tests: every ```sh block is marked, and each marked block is run by the
 #   docs.run.* test it names (below), which extracts it from the page and runs it as written.
@@ -10,19 +12,22 @@ add_test(NAME docs.links_hold COMMAND /usr/bin/python3 ${docs_checker} ${PROJECT
 add_test(NAME docs.link_checker_fails_on_a_broken_link
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links_fixture_test.sh ${docs_checker}
     ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_links)
+add_test(NAME docs.command_checks_fail_on_the_fixture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands_fixture_test.sh ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/unmarked_commands ${PROJECT_BINARY_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/fixture_fails)
 add_test(NAME docs.readme_at_most_250_lines
   COMMAND /usr/bin/python3 ${docs_checker} --max-lines 250 ${PROJECT_SOURCE_DIR}/README.md)
-add_test(NAME docs.commands_run_by_tests
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
-    ${PROJECT_BINARY_DIR})
 
 # emusim_doc_block(NAME PAGES page... [LABELS label...] [NEEDS target...]): the CTest docs.run.NAME
 # runs every block marked <!-- run-by-test: docs.run.NAME --> of the pages, in order, in one
-# scratch folder. Only where the programs it needs are built.
+# scratch folder. Only where the programs it needs are built; else the checker is told it is not.
+set(docs_not_built "")
 function(emusim_doc_block name)
   cmake_parse_arguments(ARG "" "" "PAGES;LABELS;NEEDS" ${ARGN})
   foreach(target ${ARG_NEEDS})
     if(NOT TARGET ${target})
+      set(docs_not_built "${docs_not_built},docs.run.${name}" PARENT_SCOPE)
       return()
     endif()
   endforeach()
@@ -57,4 +62,8 @@ emusim_doc_block(sweeps PAGES docs/tools/emusim_sweep.md docs/sweep-studies.md L
   NEEDS emusim_sweep_tool)
 emusim_doc_block(break_points PAGES docs/break-points.md docs/spartan-results.md LABELS long
   NEEDS emusim_sweep_tool spartan_payload)
+add_test(NAME docs.commands_run_by_tests
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR} "${docs_not_built}")
+
 emusim_time_limits_here()

@@ -12,7 +12,9 @@ Over ROOT/README.md and ROOT/docs/**/*.md:
     <!-- not-run-by-test: REASON --> with its reason, listed in this checker's output;
 - every docs.run.* CTest is named by a marker (no test runs a block that is gone).
 
-usage: check_doc_commands.py ROOT BUILD_DIR
+usage: check_doc_commands.py ROOT BUILD_DIR [NOT_BUILT]
+NOT_BUILT: comma-separated docs.run.* tests this build does not define because it does not build
+their programs (EMUSIM_BUILD_EXAMPLES=OFF); their blocks are reported, not faulted.
 """
 import collections
 import json
@@ -39,10 +41,11 @@ def blocks(page):
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) not in (3, 4):
         print(__doc__, file=sys.stderr)
         return 2
     root, build = pathlib.Path(argv[1]).resolve(), pathlib.Path(argv[2]).resolve()
+    not_built = set(filter(None, argv[3].split(','))) if len(argv) == 4 else set()
     shown = subprocess.run(['ctest', '--test-dir', str(build), '--show-only=json-v1'],
                            capture_output=True, text=True, check=True).stdout
     commands = {t['name']: t.get('command', []) for t in json.loads(shown)['tests']}
@@ -61,7 +64,9 @@ def main(argv):
             if m := RUN.match(marker):
                 name = m.group(1)
                 command = commands.get(name)
-                if command is None:
+                if command is None and name in not_built:
+                    not_run.append(f'{where}: {name} is not defined in this build (its programs are not built)')
+                elif command is None:
                     faults.append(f'{where}: "{name}" is no CTest of {build}')
                 elif not (any(a.endswith('run_doc_block.sh') for a in command) and name in command
                           and str(page) in command):
