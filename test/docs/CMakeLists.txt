@@ -60,7 +60,7 @@ emusim_doc_block(suit_cost
 # The shipped sweeps and the break-point search take minutes: label long, as their own tests.
 emusim_doc_block(sweeps PAGES docs/tools/emusim_sweep.md docs/sweep-studies.md LABELS long
   NEEDS emusim_sweep_tool)
-emusim_doc_block(break_points PAGES docs/break-points.md docs/spartan-results.md LABELS long
+emusim_doc_block(break_points PAGES docs/break-points.md docs/spartan-results.md docs/guide.md LABELS long
   NEEDS emusim_sweep_tool spartan_payload)
 add_test(NAME docs.commands_run_by_tests
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
