@@ -98,8 +98,8 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.guide_task_types|0.8|30"
   "docs.run.readme_task|21.5|90"
   "docs.run.suit_cost|7.7|31"
-  "docs.run.sweeps|200|800"
-  "docs.run.break_points|200|800"
+  "docs.run.sweeps|150|600"
+  "docs.run.break_points|150|600"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

@@ -2,7 +2,7 @@
 # The README's worked example of the two commands, on the shipped SYNTHETIC samples:
 #   1. identify_suit_joint on the elbow dynamometer recording -> DIR/suit.csv with that elbow;
 #   2. inverse_dynamics --suit on the reach motion, with the shipped suit and with DIR/suit.csv.
-# Checks: the sample motion is what its generator makes; the README's table is this run's; the
+# Checks: the sample motion is what its generator makes; the table of docs/tools/inverse_dynamics.md is this run's; the
 # identified elbow's hysteresis work in the motion is that of the elbow the data were made from.
 # Usage: suit_cost_worked_example_test.sh IDENTIFY INVERSE_DYNAMICS SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -21,7 +21,7 @@ row() { awk -F, -v c="$1" '$1 == c { printf "%.2f %.2f %.2f %.2f\n", $2, $3, $4,
 for c in r_shoulder_flexion r_elbow_flexion r_knee_flexion r_ankle_flexion total; do
   got=$(row "$c" "$work/reach_suit_cost.csv")
   label=$c; [[ $c == total ]] && label="whole body (total)"
-  readme=$(awk -F'|' -v c="$label" '{ gsub(/^ +| +$/, "", $2) } $2 == c { gsub(/ /, "", $3); gsub(/ /, "", $4); gsub(/ /, "", $5); gsub(/ /, "", $6); print $3, $4, $5, $6; exit }' "$src/README.md")
+  readme=$(awk -F'|' -v c="$label" '{ gsub(/^ +| +$/, "", $2) } $2 == c { gsub(/ /, "", $3); gsub(/ /, "", $4); gsub(/ /, "", $5); gsub(/ /, "", $6); print $3, $4, $5, $6; exit }' "$src/docs/tools/inverse_dynamics.md")
   [[ "$got" == "$readme" ]] || { echo "README table row $c: README '$readme', this run '$got'"; exit 1; }
 done
 # The data were made from the shipped elbow model (plus noise). Its identified model is compared
