@@ -19,12 +19,13 @@ add_test(NAME docs.command_checks_fail_on_the_fixture
 add_test(NAME docs.readme_at_most_250_lines
   COMMAND /usr/bin/python3 ${docs_checker} --max-lines 250 ${PROJECT_SOURCE_DIR}/README.md)
 
-# emusim_doc_block(NAME PAGES page... [LABELS label...] [NEEDS target...]): the CTest docs.run.NAME
-# runs every block marked <!-- run-by-test: docs.run.NAME --> of the pages, in order, in one
-# scratch folder. Only where the programs it needs are built; else the checker is told it is not.
+# emusim_doc_block(NAME PAGES page... [LABELS label...] [NEEDS target...] [REUSES OTHER]): the CTest
+# docs.run.NAME runs every block marked <!-- run-by-test: docs.run.NAME --> of the pages, in order,
+# in one scratch folder; with REUSES, in docs.run.OTHER's folder after it (a CTest fixture), so
+# a page that goes on from another's results does not redo them. Only where the programs it needs are built; else the checker is told it is not.
 set(docs_not_built "")
 function(emusim_doc_block name)
-  cmake_parse_arguments(ARG "" "" "PAGES;LABELS;NEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "REUSES" "PAGES;LABELS;NEEDS" ${ARGN})
   foreach(target ${ARG_NEEDS})
     if(NOT TARGET ${target})
       set(docs_not_built "${docs_not_built},docs.run.${name}" PARENT_SCOPE)
@@ -36,9 +37,18 @@ function(emusim_doc_block name)
     list(APPEND pages ${PROJECT_SOURCE_DIR}/${page})
   endforeach()
   set(test docs.run.${name})
+  set(work ${name})
+  if(ARG_REUSES)
+    set(work ${ARG_REUSES})
+  endif()
   add_test(NAME ${test}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_block.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
-      ${CMAKE_CURRENT_BINARY_DIR}/${name} ${test} ${pages})
+      ${CMAKE_CURRENT_BINARY_DIR}/${work} ${test} ${pages})
+  set_tests_properties(${test} PROPERTIES FIXTURES_SETUP docs_${name})
+  if(ARG_REUSES)
+    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED docs_${ARG_REUSES}
+                                            ENVIRONMENT DOC_BLOCK_REUSE_WORK=1)
+  endif()
   emusim_time_limit(${test} limit)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${limit})
   if(ARG_LABELS)
@@ -60,7 +70,9 @@ emusim_doc_block(suit_cost
 # The shipped sweeps and the break-point search take minutes: label long, as their own tests.
 emusim_doc_block(sweeps PAGES docs/tools/emusim_sweep.md docs/sweep-studies.md LABELS long
   NEEDS emusim_sweep_tool)
-emusim_doc_block(break_points PAGES docs/break-points.md docs/spartan-results.md docs/guide.md LABELS long
+emusim_doc_block(break_points PAGES docs/break-points.md docs/guide.md LABELS long
+  NEEDS emusim_sweep_tool spartan_payload)
+emusim_doc_block(spartan_results PAGES docs/spartan-results.md LABELS long REUSES break_points
   NEEDS emusim_sweep_tool spartan_payload)
 add_test(NAME docs.commands_run_by_tests
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}

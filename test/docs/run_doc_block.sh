@@ -12,15 +12,16 @@ src=$1 build=$2 work=$3 name=$4
 shift 4
 (($#)) || { echo "usage: run_doc_block.sh SOURCE_DIR BUILD_DIR WORK NAME PAGE..." >&2; exit 2; }
 
-rm -rf "$work"
+# DOC_BLOCK_REUSE_WORK=1: go on in the WORK of an earlier test (its outputs kept; a CTest fixture).
+if [[ "${DOC_BLOCK_REUSE_WORK:-}" != 1 ]]; then rm -rf "$work"; fi
 mkdir -p "$work/tmp"
 for entry in "$src"/* "$src"/.[!.]*; do
   base=${entry##*/}
   [[ -e "$entry" ]] || continue
   case "$base" in build | build-* | results | .git) continue ;; esac
-  ln -s "$entry" "$work/$base"
+  ln -sfn "$entry" "$work/$base"
 done
-ln -s "$build" "$work/build"
+ln -sfn "$build" "$work/build"
 
 total=0
 for page in "$@"; do
