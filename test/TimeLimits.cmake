@@ -98,13 +98,12 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.guide_task_types|0.8|30"
   "docs.run.readme_task|21.5|90"
   "docs.run.suit_cost|7.7|31"
-  # The three long ones at load average 8-12 on the 2 cores (other sessions' builds), about 4x their
-  # idle time (the map 225 s against 52 s, the search 291 s against 79 s): docs.run.sweeps measured,
-  # the other two estimated from the search's 291 s (break_points) and the --sensitivity run
-  # (spartan_results). So they are not 4x below their limit here: 600 s is the table's ceiling.
+  # docs.run.sweeps measured at load average 8-12 on the 2 cores (other sessions' builds), about 4x
+  # its idle time (the map took 225 s there against 52 s idle), so not 4x below its limit there:
+  # 600 s is the table's ceiling. The other two measured at load average 2-4.
   "docs.run.sweeps|297|600"
-  "docs.run.break_points|300|600"
-  "docs.run.spartan_results|250|600"
+  "docs.run.break_points|101|420"
+  "docs.run.spartan_results|57|240"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.
