@@ -50,6 +50,7 @@ endif()
 # Every program's command line (CommandLine.h): --help, --version, the number rules.
 add_subdirectory(tools)
 add_subdirectory(hardening)
+add_subdirectory(docs)
 add_subdirectory(fuzz)
 if(EMUSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

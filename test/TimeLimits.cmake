@@ -105,6 +105,21 @@ set(EMUSIM_TIME_LIMITS
   "tools.elbow_hysteresis_test_command_line|0.8|30"
   "tools.mistyped_shipped_name_lists_the_shipped_names|1.5|30"
   "tools.emusim_sweep_target_is_the_program|0.1|30"
+  # docs (test/docs: links, the README's length, the command blocks run as written)
+  "docs.links_hold|0.5|30"
+  "docs.link_checker_fails_on_a_broken_link|0.5|30"
+  "docs.readme_at_most_250_lines|0.3|30"
+  "docs.command_checks_fail_on_the_fixture|1.7|30"
+  "docs.commands_run_by_tests|0.8|30"
+  "docs.run.tool_help|1.3|30"
+  "docs.run.guide_task_types|0.8|30"
+  "docs.run.readme_task|21.5|90"
+  "docs.run.suit_cost|7.7|31"
+  # docs.run.sweeps measured at load average 8-12 on the 2 cores (other sessions' builds), about 4x
+  # its idle time (the map took 225 s there against 52 s idle). The other two at load average 2-4.
+  "docs.run.sweeps|297|1200"
+  "docs.run.break_points|101|420"
+  "docs.run.spartan_results|57|240"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

@@ -33,9 +33,9 @@ emusim_add_test(foundation_tests SOURCES model_files_test.cpp output_folder_test
   console_table_test.cpp progress_test.cpp
   DEPENDS emusim::foundation emusim::suitmodel emusim::humanmodel)
 
-# Every ```cpp block of README.md is a snippet file of test/consumer/snippets, verbatim.
+# Every ```cpp block of README.md and docs/**/*.md is a snippet file of test/consumer/snippets, verbatim.
 add_test(NAME foundation.readme_snippets_match_their_files
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}/README.md
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/test/consumer/snippets)
 
 # Every test has a time limit (test/TimeLimits.cmake), Catch2 cases included, and no Catch2
