@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# emusim inverse_dynamics against a DART-based tool doing the same job (issue 12, README):
+# emusim inverse_dynamics against a DART-based tool doing the same job (issue 12, docs/performance-inverse-dynamics.md):
 # installs DART 6 if missing, builds both tools and the input generator, writes the 20000-frame
 # motion of the 31-coordinate astronaut (93 columns: value, _speed, _acceleration; smooth
 # sinusoids inside the joint limits, deterministic), checks that the two tools' torques agree,

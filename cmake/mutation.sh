@@ -2,7 +2,7 @@
 # The mutation lane, on demand (not in CI): every mutant of test/mutation/mutants.txt applied
 # to this source tree in turn, rebuilt in its own build folder (default build-mutation), its
 # layer's tests run with stop-on-failure, then reverted; prints each verdict, the test that
-# killed it and the score (README, Tests). About a minute or two per mutant on 2 cores.
+# killed it and the score (docs/validation.md). About a minute or two per mutant on 2 cores.
 # Usage: bash cmake/mutation.sh [--only ID,ID] [--check]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

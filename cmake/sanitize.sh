@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# emusim sanitizer lane and bounded fuzzing (README, Tests: "Sanitizers and fuzzing").
+# emusim sanitizer lane and bounded fuzzing (docs/sanitizers-and-fuzzing.md).
 #   asan  - the whole CTest suite built with g++ -fsanitize=address,undefined
 #           (-fno-sanitize-recover=undefined) in build-asan/, run with leak checking
 #   fuzz  - the libFuzzer targets of test/fuzz built with clang (fuzzer,address,undefined) in

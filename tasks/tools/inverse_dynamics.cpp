@@ -1,7 +1,7 @@
 // inverse_dynamics: the net generalized force at every coordinate of a URDF model for each frame
 // of a recorded motion, and with --suit what the EMU costs in it: the suit's moment, power and
 // work per suit joint, and per coordinate the joint work suited, unsuited and their difference.
-// See --help, and the README's "Suit cost of a recorded motion".
+// See --help, and docs/tools/inverse_dynamics.md.
 // Bad input: one "error: ..." line on stderr, exit status 1 (2 for usage errors), and no output
 // file is written.
 #include "emusim/foundation/CommandLine.h"

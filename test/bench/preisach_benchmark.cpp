@@ -1,6 +1,6 @@
 // Google Benchmark: one suit-torque evaluation (PreisachModel::torque_Nm) with histories of
 // 1, 4, 16 and 64 turning points, bilinear and smooth Everett cells.
-// Run: build/bin/preisach_benchmark   (see README "Performance")
+// Run: build/bin/preisach_benchmark   (see docs/performance.md)
 #include "emusim/suitmodel/MajorLoopFile.h"
 #include "emusim/suitmodel/PreisachModel.h"
 #include "emusim/foundation/Units.h"

@@ -49,7 +49,7 @@ if [[ "$only" == handwheel ]]; then
   # reproduces the motion to 1.7e-5 deg under both rules, and neither a 1e-9 replay accuracy nor
   # 5 ms frames reduce it. The unsuited runs replay equally under both rules, so the drift needs
   # the suit: in the replay each suit joint keeps its own Preisach history, and the settle's many
-  # small reversals make it path-dependent; the cause is not proven (README, Tasks). The default
+  # small reversals make it path-dependent; the cause is not proven (docs/libraries/tasks.md). The default
   # rule's replay is checked on the Spartan and module tasks above.
   check "$models/tasks/handwheel.csv" rigid_unsuited,rigid_suited,compliant_unsuited,compliant_suited 1e-4 1e-2 5e-4 net
   echo "emusim_task: the shipped handwheel passed"

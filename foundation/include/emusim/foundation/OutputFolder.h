@@ -6,7 +6,7 @@
 //   writeFileAtomically(out.path("summary.csv"), ...);  // everything into the staging folder
 //   out.commit();                                    // DIR replaced by the staging folder
 //
-// Rules (the README's "What the tools write, and what they will replace"):
+// Rules (docs/tool-files.md, "What the tools write, and what they will replace"):
 // - DIR may be replaced only if it is absent, an empty folder, or a folder this same tool wrote:
 //   its marker DIR/.emusim-output names the tool and a run id, lists every file and folder the
 //   tool wrote with each file's size and checksum, and ends with a checksum of its own text.
