@@ -28,6 +28,11 @@ function(emusim_doc_block name)
   cmake_parse_arguments(ARG "" "REUSES" "PAGES;LABELS;NEEDS" ${ARGN})
   foreach(target ${ARG_NEEDS})
     if(NOT TARGET ${target})
+      # Only EMUSIM_BUILD_EXAMPLES=OFF leaves a program out; otherwise a missing target is a
+      # misnamed one (a renamed program once left four of these tests undefined, and unnoticed).
+      if(EMUSIM_BUILD_EXAMPLES)
+        message(FATAL_ERROR "test/docs: docs.run.${name} needs the program target '${target}', which this build does not define")
+      endif()
       set(docs_not_built "${docs_not_built},docs.run.${name}" PARENT_SCOPE)
       return()
     endif()
@@ -60,7 +65,7 @@ emusim_doc_block(tool_help
   PAGES docs/tools/emusim_task.md docs/tools/inverse_dynamics.md docs/tools/emusim_sweep.md
         docs/tools/spartan_payload.md docs/tools/identify_suit_joint.md docs/tools/hysteresis_trace.md
         docs/tools/elbow_hysteresis_test.md
-  NEEDS emusim_task inverse_dynamics emusim_sweep_tool spartan_payload identify_suit_joint
+  NEEDS emusim_task inverse_dynamics emusim_sweep spartan_payload identify_suit_joint
         hysteresis_trace elbow_hysteresis_test)
 emusim_doc_block(guide_task_types PAGES docs/guide.md NEEDS emusim_task)
 emusim_doc_block(readme_task PAGES README.md docs/work-split.md NEEDS emusim_task)
@@ -69,11 +74,11 @@ emusim_doc_block(suit_cost
   NEEDS identify_suit_joint inverse_dynamics)
 # The shipped sweeps and the break-point search take minutes: label long, as their own tests.
 emusim_doc_block(sweeps PAGES docs/tools/emusim_sweep.md docs/sweep-studies.md LABELS long
-  NEEDS emusim_sweep_tool)
+  NEEDS emusim_sweep)
 emusim_doc_block(break_points PAGES docs/break-points.md docs/guide.md LABELS long
-  NEEDS emusim_sweep_tool spartan_payload)
+  NEEDS emusim_sweep spartan_payload)
 emusim_doc_block(spartan_results PAGES docs/spartan-results.md LABELS long REUSES break_points
-  NEEDS emusim_sweep_tool spartan_payload)
+  NEEDS emusim_sweep spartan_payload)
 add_test(NAME docs.commands_run_by_tests
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR} "${docs_not_built}")
