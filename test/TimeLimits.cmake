@@ -36,7 +36,7 @@ set(EMUSIM_TIME_LIMITS
   "foundation.scripts_run_with_the_configured_python|12|60"
   "foundation.every_script_answers_help|6|30"
   # a fresh copy: the Quick start's build and study run, then the rest of the install set
-  "foundation.install_after_quickstart_run|700|2800"
+  "foundation.install_after_quickstart_run|344|1400"
   # suitmodel
   "suitmodel.hysteresis_trace_cli|0.8|30"
   "suitmodel.identify_suit_joint_cli|5.3|30"
