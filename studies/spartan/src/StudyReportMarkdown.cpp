@@ -8,8 +8,8 @@
 #include "emusim/spartan/StudyBreakPoints.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <regex>
 
 namespace emusim {
 namespace {
@@ -375,11 +375,63 @@ void appendHeadline(std::string& md, const std::vector<ConditionOutcome>& outcom
 // The final paths of folders that were built under a temporary name and then renamed: a sweep's
 // DIR.tmp-PID and runs/<id>.tmp-PID-TID, an emusim output's .NAME.emusim-staging-PID. Text copied
 // from such a folder's files (e.g. a failed run's error in breakpoints.md) names the final one.
-std::string withFinalPaths(const std::string& md) {
-  static const std::regex tmp(R"(\.tmp-(old-)?[0-9]+(-[0-9]+)?)");
-  static const std::regex staging(R"((^|[/\s(`'"])\.([^/\s]+)\.emusim-staging-[0-9]+)");
-  return std::regex_replace(std::regex_replace(md, tmp, ""), staging, "$1$2");
+// (A plain scan: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer lane.)
+std::size_t digitsEnd(const std::string& s, std::size_t i) {
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  return i;
 }
+
+// Drops every ".tmp-[old-]PID[-TID]".
+std::string withoutTmpSuffixes(const std::string& md) {
+  std::string out;
+  std::size_t from = 0;
+  for (std::size_t i = md.find(".tmp-"); i != std::string::npos; i = md.find(".tmp-", i + 1)) {
+    std::size_t j = i + 5;
+    if (md.compare(j, 4, "old-") == 0) j += 4;
+    std::size_t end = digitsEnd(md, j);
+    if (end == j || i < from) continue;
+    if (end < md.size() && md[end] == '-' && digitsEnd(md, end + 1) > end + 1) end = digitsEnd(md, end + 1);
+    out.append(md, from, i - from);
+    from = end;
+  }
+  return out + md.substr(from);
+}
+
+// Turns every ".NAME.emusim-staging-PID" (after a start, '/', a space or an opening mark) into NAME.
+std::string withoutStagingNames(const std::string& md) {
+  const std::string marker = ".emusim-staging-";
+  auto isSpace = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  std::string out;
+  std::size_t from = 0;
+  for (std::size_t p = md.find(marker); p != std::string::npos; p = md.find(marker, p + 1)) {
+    const std::size_t end = digitsEnd(md, p + marker.size());
+    if (end == p + marker.size() || p < from) continue;
+    std::size_t r = p;
+    while (r > from && !isSpace(md[r - 1]) && md[r - 1] != '/') --r;
+    for (std::size_t s = r; s + 1 < p; ++s) {
+      const bool opens = s == 0 || isSpace(md[s - 1]) || std::string("/(`'\"").find(md[s - 1]) != std::string::npos;
+      if (md[s] == '.' && opens) {
+        // NAME runs to the token's last marker (NAME has no '/' and no space, as in a path).
+        std::size_t last = p, lastEnd = end;
+        for (std::size_t q = md.find(marker, p + 1); q != std::string::npos; q = md.find(marker, q + 1)) {
+          bool sameToken = true;
+          for (std::size_t c = p; c < q && sameToken; ++c) sameToken = !isSpace(md[c]) && md[c] != '/';
+          const std::size_t qEnd = digitsEnd(md, q + marker.size());
+          if (!sameToken) break;
+          if (qEnd > q + marker.size()) last = q, lastEnd = qEnd;
+        }
+        out.append(md, from, s - from);
+        out.append(md, s + 1, last - s - 1);
+        from = lastEnd;
+        p = last;
+        break;
+      }
+    }
+  }
+  return out + md.substr(from);
+}
+
+std::string withFinalPaths(const std::string& md) { return withoutStagingNames(withoutTmpSuffixes(md)); }
 
 }  // namespace
 
