@@ -51,6 +51,8 @@ endif()
 add_subdirectory(tools)
 add_subdirectory(hardening)
 add_subdirectory(docs)
+# The Python module under pytest (or one skipped test without it).
+add_subdirectory(python)
 add_subdirectory(fuzz)
 if(EMUSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -120,6 +120,16 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.sweeps|297|1200"
   "docs.run.break_points|101|420"
   "docs.run.spartan_results|57|240"
+  # python (test/python: the module against the tools; python.skipped without the module)
+  "python.skipped|0.1|30"
+  "python.suit_joint|10|60"
+  "python.tasks|10|60"
+  "python.inverse_dynamics|10|60"
+  "python.sweeps|10|60"
+  "python.errors|10|60"
+  "python.interrupts|15|60"
+  "python.docs|10|60"
+  "python.notebook|30|120"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.
