@@ -15,6 +15,7 @@ option(EMUSIM_BUILD_TESTS "Build the CTest suite" ON)
 option(EMUSIM_BUILD_EXAMPLES "Build the example executables" ON)
 option(EMUSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(EMUSIM_FUZZ "Build the libFuzzer targets of test/fuzz (clang; cmake/sanitize.sh sets it)" OFF)
+option(EMUSIM_BUILD_PYTHON "Build the Python package emusim when pybind11 is found (docs/python.md)" ON)
 
 # Every executable of the build tree lands in build/bin (the tools are documented there).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -54,6 +55,28 @@ install(TARGETS emusim EXPORT emusimTargets)
 
 if(EMUSIM_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+# The Python package (python/, docs/python.md), for EMUSIM_PYTHON, when Debian's pybind11-dev (and
+# python3-dev) are installed; without them everything else builds and the Python tests are skipped.
+set(EMUSIM_PYTHON_MODULE OFF CACHE INTERNAL "whether the Python package is built")
+set(EMUSIM_PYTHON_TARGETS "" CACHE INTERNAL "the Python package's targets (install set)")
+set(EMUSIM_PYTHON_FILES "" CACHE INTERNAL "the Python package's copied files (install guard)")
+if(EMUSIM_BUILD_PYTHON AND NOT EMUSIM_FUZZ)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE ${EMUSIM_PYTHON})
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    execute_process(COMMAND ${EMUSIM_PYTHON} -c "import sys; print('python%d.%d' % sys.version_info[:2])"
+      OUTPUT_VARIABLE python_version OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(EMUSIM_PYTHON_INSTALL_DIR lib/${python_version}/site-packages CACHE STRING
+      "Where the Python package goes under the install prefix")
+    add_subdirectory(python)
+    set(EMUSIM_PYTHON_MODULE ON CACHE INTERNAL "whether the Python package is built")
+    message(STATUS "emusim Python package: built for ${EMUSIM_PYTHON} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "emusim Python package: not built (pybind11 not found: apt-get install pybind11-dev python3-dev)")
+  endif()
 endif()
 
 # The figure scripts, in bin/ beside the programs (cmake/EmusimPython.cmake); every program

@@ -14,6 +14,8 @@ emusim_add_library(tasks
     src/JointWork.cpp
     src/ModelScaling.cpp
     src/MotionInverseDynamics.cpp
+    src/MotionSuitCost.cpp
+    src/TaskJobs.cpp
     src/ModuleExtractionTask.cpp
     src/ModuleExtractionTaskType.cpp
     src/PayloadPath.cpp

@@ -1,7 +1,7 @@
 #include "emusim/foundation/CommandLine.h"
 
 #include "emusim/foundation/Error.h"
-#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/UsageError.h"
 #include "emusim/foundation/Version.h"
 
 #include <cctype>

@@ -2,7 +2,7 @@
 
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/ModelFiles.h"
-#include "emusim/foundation/ToolMain.h"
+#include "emusim/foundation/UsageError.h"
 
 #include <algorithm>
 #include <filesystem>

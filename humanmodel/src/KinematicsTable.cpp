@@ -148,15 +148,48 @@ KinematicsTable KinematicsTable::readFile(const std::string& path) {
     throw Error(path + ": unknown kinematics format '." + ext +
                 "'; expected .csv (radians) or an OpenSim .mot/.sto");
   }
-  std::set<std::string> seen;  // n log n: a file may have very many columns
-  for (const std::string& label : k.labels_)
-    if (!seen.insert(label).second) throw Error(path + ": column '" + printable(label) + "' appears twice");
-  if (k.time_.empty()) throw Error(path + ": no frames");
-  for (std::size_t r = 1; r < k.time_.size(); ++r)
-    if (!(k.time_[r] > k.time_[r - 1]))
-      throw Error(path + ":" + std::to_string(k.lines_[r]) + ": time must increase strictly (" +
-                  std::to_string(k.time_[r]) + " after " + std::to_string(k.time_[r - 1]) + ")");
+  k.checkRows();
   return k;
+}
+
+KinematicsTable KinematicsTable::fromColumns(const std::string& source, const std::vector<double>& time_s,
+                                             const std::vector<std::string>& labels,
+                                             const std::vector<std::vector<double>>& columns, bool inDegrees) {
+  if (columns.size() != labels.size())
+    throw Error(source + ": " + std::to_string(labels.size()) + " labels but " + std::to_string(columns.size()) + " columns");
+  KinematicsTable k;
+  k.source_ = source;
+  k.inDegrees_ = inDegrees;
+  k.time_ = time_s;
+  k.labels_ = labels;
+  k.columns_ = columns;
+  for (std::size_t r = 0; r < time_s.size(); ++r) {
+    k.lines_.push_back(r + 1);
+    if (!std::isfinite(time_s[r]))
+      throw Error(source + ": time at frame " + std::to_string(r + 1) + " is not a finite number");
+  }
+  for (std::size_t c = 0; c < labels.size(); ++c) {
+    if (columns[c].size() != time_s.size())
+      throw Error(source + ": column '" + printable(labels[c]) + "' has " + std::to_string(columns[c].size()) +
+                  " values for " + std::to_string(time_s.size()) + " frames");
+    for (std::size_t r = 0; r < time_s.size(); ++r)
+      if (!std::isfinite(columns[c][r]))
+        throw Error(source + ": column '" + printable(labels[c]) + "' at frame " + std::to_string(r + 1) +
+                    " (t = " + std::to_string(time_s[r]) + " s) is not a finite number");
+  }
+  k.checkRows();
+  return k;
+}
+
+void KinematicsTable::checkRows() const {
+  std::set<std::string> seen;  // n log n: a file may have very many columns
+  for (const std::string& label : labels_)
+    if (!seen.insert(label).second) throw Error(source_ + ": column '" + printable(label) + "' appears twice");
+  if (time_.empty()) throw Error(source_ + ": no frames");
+  for (std::size_t r = 1; r < time_.size(); ++r)
+    if (!(time_[r] > time_[r - 1]))
+      throw Error(source_ + ":" + std::to_string(lines_[r]) + ": time must increase strictly (" +
+                  std::to_string(time_[r]) + " after " + std::to_string(time_[r - 1]) + ")");
 }
 
 namespace {

@@ -102,7 +102,8 @@ std::string conditionKey(const SweepManifest& m, const SweepRun& run, const std:
 
 SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
                            const std::function<void(const std::string&, const std::string&)>& onRun,
-                           const SweepRunAnalyses& analyses, const Progress::Options* progressOptions) {
+                           const SweepRunAnalyses& analyses, const Progress::Options* progressOptions,
+                           const StopRequest* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const SweepManifest m = SweepManifest::read(dir);
   if (first > last || last >= m.runs.size())
@@ -209,7 +210,7 @@ SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_
         }
         for (const auto& [run, condition] : targetsOf[j]) finish(run);
       },
-      false, progress.get());
+      false, progress.get(), stop);
   if (progress) progress->finish();
   if (!writeError.empty()) throw Error(writeError);
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

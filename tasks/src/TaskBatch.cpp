@@ -27,7 +27,8 @@ std::vector<std::size_t> jobOrder(const std::vector<TaskJob>& jobs, bool longest
   return order;
 }
 
-TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building, Progress* progress, std::size_t k) {
+TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building, Progress* progress, std::size_t k,
+               const StopRequest* stop) {
   std::unique_ptr<TaskRunner> runner;
   {
     const std::lock_guard<std::mutex> lock(building);
@@ -35,8 +36,14 @@ TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building, Progress* 
   }
   TaskRun run;
   const double runShare = replay ? 0.8 : 1.0;  // the replay, a second simulation, takes the rest
-  run.result = runner->run(progress ? std::function<void(double)>([&](double f) { progress->itemProgress(k, runShare * f); })
-                                    : std::function<void(double)>());
+  std::function<void(double)> onProgress;
+  if (progress || stop)
+    onProgress = [&](double f) {
+      if (stop) stop->throwIfRequested();
+      if (progress) progress->itemProgress(k, runShare * f);
+    };
+  run.result = runner->run(onProgress);
+  if (stop) stop->throwIfRequested();
   if (replay) {
     const auto t0 = std::chrono::steady_clock::now();
     const TaskRunner::ReplayCheck check = runner->replayCheck(run.result);
@@ -52,7 +59,7 @@ TaskRun runOne(const TaskJob& job, bool replay, std::mutex& building, Progress* 
 void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
                  const std::function<void(std::size_t, TaskRun&)>& onDone,
                  const std::function<void(std::size_t, const std::string&)>& onFailed, bool longestFirst,
-                 Progress* progress) {
+                 Progress* progress, const StopRequest* stop) {
   if (threads < 1) throw Error("task runs: jobs must be >= 1");
   const std::size_t n = jobs.size();
   const std::vector<std::size_t> order = jobOrder(jobs, longestFirst);
@@ -61,11 +68,14 @@ void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
   auto worker = [&]() {
     for (std::size_t i = next++; i < n; i = next++) {
       const std::size_t k = order[i];
+      if (stop && stop->requested()) return;
       std::string failure;
       try {
-        TaskRun run = runOne(jobs[k], replay, building, progress, k);
+        TaskRun run = runOne(jobs[k], replay, building, progress, k, stop);
         const std::lock_guard<std::mutex> lock(reporting);
         if (onDone) onDone(k, run);
+      } catch (const Stopped&) {
+        return;  // neither done nor failed: the caller learns of the stop below
       } catch (const std::exception& e) {
         failure = e.what();
       } catch (...) {
@@ -81,10 +91,12 @@ void runTaskJobs(const std::vector<TaskJob>& jobs, int threads, bool replay,
   std::vector<std::thread> pool;
   for (int j = 0; j < std::min<int>(threads, static_cast<int>(n)); ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  if (stop) stop->throwIfRequested();
 }
 
 std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, bool replay,
-                              const std::function<void(std::size_t, const TaskRun&)>& onDone, Progress* progress) {
+                              const std::function<void(std::size_t, const TaskRun&)>& onDone, Progress* progress,
+                              const StopRequest* stop) {
   std::vector<TaskRun> runs(jobs.size());
   std::vector<std::string> failures(jobs.size());
   runTaskJobs(
@@ -93,7 +105,7 @@ std::vector<TaskRun> runTasks(const std::vector<TaskJob>& jobs, int threads, boo
         runs[k] = std::move(run);
         if (onDone) onDone(k, runs[k]);
       },
-      [&](std::size_t k, const std::string& message) { failures[k] = message; }, true, progress);
+      [&](std::size_t k, const std::string& message) { failures[k] = message; }, true, progress, stop);
   for (const std::string& f : failures)
     if (!f.empty()) throw Error(f);
   return runs;

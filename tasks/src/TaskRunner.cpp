@@ -1,5 +1,7 @@
 #include "emusim/tasks/TaskRunner.h"
 
+#include "emusim/foundation/StopRequest.h"
+
 #include "FrameStepper.h"
 #include "TaskSnapshot.h"
 #include "emusim/foundation/Error.h"
@@ -100,6 +102,8 @@ std::vector<TaskRunner::Snapshot> TaskRunner::kinematicPhase(TaskResult& r,
     integrateFrames(system, integrator, start, times, chunks,
                     [&](std::size_t, const SimTK::State& s) { recordFrame(s, r, snaps); },
                     [&](int c) { if (progress) progress(0.8 * c / chunks); }, options_.maxIntegratorSteps > 0 ? options_.maxIntegratorSteps : stepBudget(duration_s_));
+  } catch (const Stopped&) {
+    throw;  // a stop the caller asked for (through progress), not a failure of the phase
   } catch (const std::exception& e) {
     throw Error("task " + taskName_ + " " + r.condition + ": the kinematic phase failed near t = " +
                 std::to_string(integrator.getTime()) + " s (" + e.what() + ")");

@@ -7,7 +7,6 @@
 #include "emusim/foundation/CommandLine.h"
 #include "emusim/foundation/Error.h"
 #include "emusim/foundation/FileOutput.h"
-#include "emusim/foundation/ModelFiles.h"
 #include "emusim/foundation/NumberFormat.h"
 #include "emusim/foundation/OutputFolder.h"
 #include "emusim/foundation/Progress.h"
@@ -21,6 +20,7 @@
 #include "emusim/tasks/ConditionFiles.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
+#include "emusim/tasks/TaskJobs.h"
 #include "emusim/tasks/TaskPluginLoader.h"
 #include "emusim/tasks/TaskSummary.h"
 #include "emusim/tasks/TaskTypeRegistry.h"
@@ -213,19 +213,12 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < conditions.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (conditions[i] == conditions[j]) throw UsageError{"condition '" + conditions[i] + "' is given twice"};
-  std::vector<emusim::TaskJob> jobs;
-  for (const std::string& c : conditions) {
-    emusim::TaskOptions o;
-    o.condition = emusim::TaskCondition::fromName(c);
-    o.recordInterval_s = a.interval_s;
-    o.equilibriumStart = !a.thesisStart;
-    o.splitMinimises = a.split;
-    o.astronautDir = def.astronautDir;
-    o.strengthFile = a.strength != "shipped"    ? a.strength
-                     : def.astronautDir.empty() ? emusim::modelFile("astronaut/joint_strength.csv")
-                                                : def.astronautDir + "/joint_strength.csv";
-    jobs.push_back({def.task, o});
-  }
+  emusim::TaskRunChoices choices;
+  choices.recordInterval_s = a.interval_s;
+  choices.thesisStart = a.thesisStart;
+  choices.splitMinimises = a.split;
+  choices.strength = a.strength;
+  const std::vector<emusim::TaskJob> jobs = emusim::taskJobs(def, conditions, choices);
   // Locked and checked before the simulations: a folder that may not be replaced fails at once.
   emusim::OutputFolder out(a.output, "emusim_task");
   out.refuseInputsInside({{"--task", def.file}, {"--strength", jobs.front().options.strengthFile}});

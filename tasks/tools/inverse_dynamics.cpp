@@ -17,7 +17,7 @@
 #include "emusim/humanmodel/KinematicsTable.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/JointWork.h"
-#include "emusim/tasks/MotionInverseDynamics.h"
+#include "emusim/tasks/MotionSuitCost.h"
 #include "emusim/tasks/SuitCostSummary.h"
 
 #include <cmath>
@@ -130,39 +130,11 @@ Arguments parseArguments(int argc, char** argv, std::optional<int>& exitNow) {
   return a;
 }
 
-std::string besideUrdf(const Arguments& a, const std::string& file) {
-  const auto slash = a.urdf.find_last_of('/');
-  return (slash == std::string::npos ? std::string(".") : a.urdf.substr(0, slash)) + "/" + file;
-}
-
-std::unique_ptr<emusim::HumanModel> buildModel(const Arguments& a, const emusim::UrdfDescription& urdf, bool suited) {
-  emusim::HumanModelOptions o;
-  o.gravity_G = a.gravity;
-  if (a.feet == "both") {
-    const std::string file = a.loopClosures.empty() ? besideUrdf(a, "loop_closures.xml") : a.loopClosures;
-    if (!std::ifstream(file))
-      throw emusim::Error("--feet both (the default) needs the loop closures that join the legs, and " + file +
-                          " cannot be read; give --loop-closures FILE, or --feet right for the URDF tree alone");
-    o.loopClosures = emusim::LoopClosure::readFile(file);
-  }
-  if (suited) o.suit = emusim::EmuMassProperties::readFile(a.suitMass.empty() ? besideUrdf(a, "emu_mass_properties.xml") : a.suitMass);
-  if (a.passive) o.passiveJoints = emusim::PassiveJointLaw::readFile(besideUrdf(a, "passive_joints.xml"));
-  return std::make_unique<emusim::HumanModel>(urdf, o);
-}
-
-// A motion that breaks the loop closure is not a motion of this model with both feet in the
-// restraint: its torques would be meaningless. 1 mm (or 1 mrad) is far above what a simulation
-// records (1e-9) and below a real mismatch of segment lengths.
-constexpr double kLoopClosureTolerance = 1e-3;
-// The same for the speeds (recorded, or the spline's): 1 cm/s (or 0.01 rad/s) is far above a
-// simulation's (observed 1e-7 on the Spartan task's motion) and below a real mismatch.
-constexpr double kLoopClosureSpeedTolerance = 1e-2;
-
 // Progress on stderr for a long motion (over 20000 frames; MotionInverseDynamics reports every
 // kProgressFrames): Progress.h's updating line on a terminal, a line every 10 s in a log.
-std::function<void(std::size_t, std::size_t)> progressPrinter(const std::string& what) {
+emusim::MotionProgress progressPrinter() {
   auto progress = std::make_shared<std::unique_ptr<emusim::Progress>>();
-  return [what, progress](std::size_t done, std::size_t frames) {
+  return [progress](const std::string& what, std::size_t done, std::size_t frames) {
     if (frames <= 20000) return;
     if (!*progress) *progress = std::make_unique<emusim::Progress>("inverse_dynamics " + what, 1, "motions", emusim::Progress::onStderr());
     (*progress)->itemProgress(0, static_cast<double>(done) / static_cast<double>(frames));
@@ -171,29 +143,6 @@ std::function<void(std::size_t, std::size_t)> progressPrinter(const std::string&
       progress->reset();
     }
   };
-}
-
-emusim::MotionInverseDynamicsResult solveChecked(const Arguments& a, const emusim::HumanModel& model,
-                                                 std::vector<emusim::SuitJoint> suitJoints,
-                                                 const emusim::CoordinateTrajectory& traj, const std::string& what) {
-  const emusim::MotionInverseDynamics id(model, std::move(suitJoints), a.passive);
-  if (const auto v = id.rangeViolation(traj, a.rangeAllowance_deg * emusim::kRadPerDeg))
-    throw emusim::Error(a.kinematics + ": the motion leaves a joint's range: " + v->message() +
-                        " (--range-allowance widens the allowance for a body known to move further)");
-  emusim::MotionInverseDynamicsResult r = id.solve(traj, progressPrinter(what));
-  if (r.maxLoopClosureError > kLoopClosureTolerance)
-    throw emusim::Error(a.kinematics + ": the motion does not keep both feet in the foot restraint: the loop closure is off by " +
-                        emusim::formatFullPrecision(r.maxLoopClosureError) + " (m or rad; tolerance 1e-3); use --feet right " +
-                        "if only the right foot is fixed");
-  if (r.maxLoopClosureSpeedError > kLoopClosureSpeedTolerance)
-    throw emusim::Error(a.kinematics + ": the motion's speeds do not keep both feet in the foot restraint: the loop closure's " +
-                        "velocity error is " + emusim::formatFullPrecision(r.maxLoopClosureSpeedError) +
-                        " (m/s or rad/s; tolerance 1e-2); use --feet right if only the right foot is fixed");
-  for (std::size_t f = 0; f < r.moment.size(); ++f)
-    for (std::size_t c = 0; c < r.moment[f].size(); ++c)
-      emusim::checkResultFinite(r.moment[f][c], "generalized force at coordinate '" + model.getCoordinates()[c].name +
-                                                    "', time " + emusim::formatFullPrecision(traj.time_s[f]) + " s");
-  return r;
 }
 
 emusim::StorageTable momentTable(const Arguments& a, const emusim::HumanModel& model, const emusim::CoordinateTrajectory& traj,
@@ -231,56 +180,6 @@ emusim::StorageTable momentTable(const Arguments& a, const emusim::HumanModel& m
   return out;
 }
 
-emusim::JointWork workOf(const emusim::CoordinateTrajectory& traj, const emusim::MotionInverseDynamicsResult& r, int c) {
-  std::vector<double> tau, speed;
-  for (std::size_t f = 0; f < traj.time_s.size(); ++f) {
-    tau.push_back(r.moment[f][c]);
-    speed.push_back(traj.qdot(static_cast<int>(f), c));
-  }
-  return emusim::calcJointWork(traj.time_s, tau, speed);
-}
-
-// Per coordinate: the work of the net moments without and with the suit, and the difference.
-std::string summaryCsv(const emusim::HumanModel& model, const emusim::CoordinateTrajectory& traj,
-                       const emusim::MotionInverseDynamicsResult& unsuited, const emusim::MotionInverseDynamicsResult& suited) {
-  using emusim::formatFullPrecision;
-  std::string s =
-      "# What the suit costs for this motion, per coordinate (written by emusim inverse_dynamics). work: integral |tau*qdot| dt (thesis eq. 4.2), "
-      "net_work: integral tau*qdot dt; tau the net moment (N m) without the suit (no EMU mass, no suit torques) and "
-      "with it; suit_cost = suited - unsuited. suit_work: the work done on the suit joint on this coordinate (J; 0 where no suit joint acts). "
-      "With --passive the moments are the active (muscle) moments, net minus the passive law's torque, and passive_work "
-      "is integral |tau_passive*qdot| dt of the passive law along the motion (J; the same suited and unsuited); "
-      "without it there is no passive law: active = net, passive_work = 0.\n"
-      "coordinate,work_unsuited_J,work_suited_J,suit_cost_J,net_work_unsuited_J,net_work_suited_J,net_suit_cost_J,suit_work_J,"
-      "passive_work_J\n";
-  double total[6] = {0, 0, 0, 0, 0, 0}, totalSuit = 0, totalPassive = 0;
-  for (int c = 0; c < model.getNumCoordinates(); ++c) {
-    const emusim::JointWork wu = workOf(traj, unsuited, c), ws = workOf(traj, suited, c);
-    const double v[6] = {wu.work_J, ws.work_J, ws.work_J - wu.work_J, wu.signedWork_J, ws.signedWork_J, ws.signedWork_J - wu.signedWork_J};
-    s += model.getCoordinates()[c].name;
-    for (int k = 0; k < 6; ++k) {
-      s += "," + formatFullPrecision(v[k]);
-      total[k] += v[k];
-    }
-    double suitWork = 0;  // a coordinate without a suit joint: the suit takes no work through it (0, not blank)
-    for (std::size_t j = 0; j < suited.suit.size(); ++j)
-      if (suited.suitCoordinate[j] == c) suitWork += suited.suit[j].work_J.back();
-    totalSuit += suitWork;
-    s += "," + formatFullPrecision(suitWork);
-    std::vector<double> passive, speed;
-    for (std::size_t f = 0; f < traj.time_s.size(); ++f) {
-      passive.push_back(suited.passive[f][c]);
-      speed.push_back(traj.qdot(static_cast<int>(f), c));
-    }
-    const double passiveWork = emusim::calcJointWork(traj.time_s, passive, speed).work_J;
-    totalPassive += passiveWork;
-    s += "," + formatFullPrecision(passiveWork) + "\n";
-  }
-  s += "total";
-  for (double v : total) s += "," + formatFullPrecision(v);
-  return s + "," + formatFullPrecision(totalSuit) + "," + formatFullPrecision(totalPassive) + "\n";
-}
-
 int run(int argc, char** argv) {
   std::optional<int> exitNow;
   const Arguments a = parseArguments(argc, argv, exitNow);
@@ -289,26 +188,26 @@ int run(int argc, char** argv) {
       {"--loop-closures", a.loopClosures}, {"--suit-mass", a.suitMass}, {"--suit-joints", a.suitJoints}};
   emusim::requireReplaceableFile("--output", a.output, kSignature, inputs);
   if (a.suit) emusim::requireReplaceableFile("--summary", a.summary, kSignature, inputs);
-  const emusim::UrdfDescription urdf = emusim::UrdfDescription::readFile(a.urdf);
-  const std::unique_ptr<emusim::HumanModel> model = buildModel(a, urdf, a.suit);
   const emusim::KinematicsTable table = emusim::KinematicsTable::readFile(a.kinematics);
   if (table.frameCount() > a.maxFrames)
     throw emusim::Error(a.kinematics + ": " + std::to_string(table.frameCount()) + " frames, more than --max-frames " +
                         std::to_string(a.maxFrames) + " (about 3.2 kB of memory per frame); raise --max-frames or split the motion");
-  const emusim::CoordinateTrajectory traj = table.toCoordinates(*model);
-  std::vector<emusim::SuitJoint> suitJoints;
-  if (a.suit)
-    suitJoints = emusim::SuitDefinition::readFile(a.suitJoints.empty() ? emusim::modelFile("emu/suit.csv") : a.suitJoints).joints();
-  const emusim::MotionInverseDynamicsResult result = solveChecked(a, *model, suitJoints, traj, a.suit ? "suited" : "inverse dynamics");
-  std::string summary;
-  if (a.suit) {
-    const std::unique_ptr<emusim::HumanModel> unsuitedModel = buildModel(a, urdf, false);
-    summary = summaryCsv(*model, traj, solveChecked(a, *unsuitedModel, {}, traj, "unsuited"), result);
-  }
+  emusim::MotionModelOptions options;
+  options.urdf = a.urdf;
+  options.bothFeet = a.feet == "both";
+  options.loopClosures = a.loopClosures;
+  options.suit = a.suit;
+  options.suitMass = a.suitMass;
+  options.suitJoints = a.suitJoints;
+  options.passive = a.passive;
+  options.gravity_G = a.gravity;
+  options.rangeAllowance_deg = a.rangeAllowance_deg;
+  const emusim::MotionSuitCost cost = emusim::costMotion(options, table, progressPrinter());
+  const std::string summary = a.suit ? emusim::suitCostCsv(cost.rows) : "";
   // Both files or neither: the summary first, removed again if the table cannot be written.
   if (a.suit) emusim::writeFileAtomically(a.summary, summary);
   try {
-    momentTable(a, *model, traj, result).writeFile(a.output);
+    momentTable(a, *cost.model, cost.trajectory, cost.result).writeFile(a.output);
   } catch (...) {
     if (a.suit) std::remove(a.summary.c_str());
     throw;

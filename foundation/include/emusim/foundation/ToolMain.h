@@ -8,12 +8,9 @@
 #include <string>
 
 #include "emusim/foundation/OneLine.h"
+#include "emusim/foundation/UsageError.h"
 
 namespace emusim {
-
-struct UsageError {
-  std::string message;
-};
 
 template <class Run>
 int runToolMain(Run&& run, int argc, char** argv) {

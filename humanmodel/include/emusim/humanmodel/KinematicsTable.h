@@ -31,6 +31,14 @@ class KinematicsTable {
 public:
   // Reads by extension (.csv, .mot, .sto); throws emusim::Error naming file, line and column.
   static KinematicsTable readFile(const std::string& path);
+  // The same from memory: one column per label (each the length of time_s), in radians and metres,
+  // or with rotational coordinates in degrees when inDegrees; `source` names the data in errors,
+  // with the 1-based frame number where a file has its line. Throws emusim::Error for a column of
+  // the wrong length, a value that is not finite, a label given twice, no frames or time not
+  // increasing strictly.
+  static KinematicsTable fromColumns(const std::string& source, const std::vector<double>& time_s,
+                                     const std::vector<std::string>& labels,
+                                     const std::vector<std::vector<double>>& columns, bool inDegrees);
 
   // Maps the columns onto the model's coordinates; throws emusim::Error for missing coordinate
   // columns (every one missing is named, in one error, with the file), a column matching no
@@ -44,6 +52,9 @@ public:
   std::size_t frameCount() const { return time_.size(); }
 
 private:
+  // The checks every table passes, whatever its origin (labels once, frames, time increasing).
+  void checkRows() const;
+
   std::string source_;
   bool inDegrees_ = false;
   std::vector<double> time_;

@@ -11,6 +11,7 @@
 // (SweepParameter::suitOnly). So a suit-only change's unsuited conditions are the baseline's run
 // when both are in the range (a Slurm task with one run per task reuses nothing).
 #include "emusim/foundation/Progress.h"
+#include "emusim/foundation/StopRequest.h"
 #include "emusim/sweep/SweepRunAnalysis.h"
 
 #include <cstddef>
@@ -37,9 +38,12 @@ struct SweepRunStats {
 // that apply to every run done here. Throws emusim::Error for a folder that is not prepared or a
 // range outside its runs. progress (none by default): a Progress.h reporter with these options
 // over the simulations to do ("emusim_sweep: 12/196 simulations, ..."); onRun's output does not
-// break its terminal line.
+// break its terminal line. stop (none by default): once requested, no simulation starts and the
+// running ones end at their next progress point; the runs written so far stay, the others are
+// left as they were (missing: the next call does them), and runSweepRuns throws Stopped.
 SweepRunStats runSweepRuns(const std::string& dir, std::size_t first, std::size_t last, int threads,
                            const std::function<void(const std::string&, const std::string&)>& onRun = {},
-                           const SweepRunAnalyses& analyses = {}, const Progress::Options* progress = nullptr);
+                           const SweepRunAnalyses& analyses = {}, const Progress::Options* progress = nullptr,
+                           const StopRequest* stop = nullptr);
 
 }  // namespace emusim
