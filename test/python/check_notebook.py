@@ -2,10 +2,12 @@
 
 check_notebook.py clean FILE: valid nbformat 4, every code cell without outputs or execution count
   (the notebook is kept in git as written, not as run).
-check_notebook.py executed FILE: valid, every code cell ran (an execution count), no error output,
-  nothing on stderr that holds a traceback, every figure cell produced an image, and the kernel
-  was the emusim one (EMUSIM_PYTHON, not the first python3 on PATH).
+check_notebook.py executed FILE PYTHON: valid, every code cell ran (an execution count), no error
+  output, nothing on stderr that holds a traceback, every figure cell produced an image, and the
+  kernel was PYTHON (EMUSIM_PYTHON, not the first python3 on PATH): the first cell prints
+  "Python <sys.executable>".
 """
+import os
 import sys
 
 import nbformat
@@ -42,10 +44,13 @@ def main():
             if "plt.show()" in cell.source and not any(
                     "image/png" in out.get("data", {}) for out in cell.get("outputs", [])):
                 problems.append(f"{where}: draws a figure but has no image output")
-    if mode == "executed":
-        kernel = nb.metadata.get("kernelspec", {}).get("name")
-        if kernel != "emusim-python":
-            problems.append(f"ran on kernel {kernel!r}, not emusim-python")
+    if mode == "executed" and code:
+        expected = os.path.realpath(sys.argv[3])
+        printed = [line.split(" ", 1)[1] for out in code[0][1].get("outputs", [])
+                   if out.output_type == "stream" for line in out.text.splitlines()
+                   if line.startswith("Python ")]
+        if not printed or os.path.realpath(printed[0]) != expected:
+            problems.append(f"the kernel's Python is {printed[:1]}, not {expected}")
     for p in problems:
         print(f"{path}: {p}")
     print(f"{path}: {len(code)} code cells, {len(problems)} problems ({mode})")

@@ -25,6 +25,7 @@ PYTHONPATH=build/python /usr/bin/python3 -m jupyter notebook docs/python-tour.ip
 Units are in every name: `_deg`, `_rad`, `_Nm`, `_J`, `_s`, `_kg`."""),
     ("code", """\
 import pathlib
+import sys
 import tempfile
 
 import matplotlib.pyplot as plt
@@ -32,6 +33,7 @@ import numpy as np
 
 import emusim
 
+print("Python", sys.executable)
 print("emusim", emusim.__version__, "models from", emusim.models_dir())
 print("shipped tasks:", ", ".join(emusim.shipped_tasks()))"""),
     ("markdown", """\

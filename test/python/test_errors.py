@@ -10,9 +10,14 @@ from conftest import (MODELS_DIR, SHORT_HANDWHEEL, read_storage, shipped_task_co
                       write_angle_csv)
 
 
-def without_usage_hint(message):
-    # A usage error's line ends with the command line's pointer to its own --help.
-    return message[: -len(" (see --help)")] if message.endswith(" (see --help)") else message
+def as_argument(message, option):
+    """A tool's usage error names its option and points at --help ("--task 'x' is neither ...
+    (see --help)"); the Python call names its argument ("task 'x' is neither ..."). The rest of
+    the message is the same."""
+    if message.endswith(" (see --help)"):
+        message = message[: -len(" (see --help)")]
+    assert message.startswith(f"--{option} "), message
+    return message[2:]
 
 
 def without_source(message, path):
@@ -28,7 +33,7 @@ def test_unknown_task_name(tmp_path):
     want = tool_error("emusim_task", "--task", "no_such_task", "--output", tmp_path / "out")
     with pytest.raises(emusim.Error) as e:
         emusim.run_task("no_such_task")
-    assert str(e.value) == without_usage_hint(want)
+    assert str(e.value) == as_argument(want, "task")
     assert "handwheel" in str(e.value)      # it lists the shipped tasks
 
 
@@ -40,27 +45,34 @@ def test_missing_task_file(tmp_path):
     assert str(e.value) == want
 
 
-def test_unknown_condition(tmp_path):
+def unknown_condition(tmp_path):
     task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
     want = tool_error("emusim_task", "--task", task, "--conditions", "no_such_condition",
                       "--output", tmp_path / "out")
     with pytest.raises(emusim.Error) as e:
         emusim.run_task(str(task), conditions=["no_such_condition"])
-    assert str(e.value) == want
+    return str(e.value), want, task
 
 
-def test_unknown_override_parameter(tmp_path):
-    """The tool sees the parameter as a row of a task file; run_task as an override. The message
-    is the same but for the tool's 'FILE:LINE: '."""
-    task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
-    with open(task, "a") as f:
-        f.write("no_such_parameter,1,1,a row the handwheel type does not have\n")
-    want = without_source(tool_error("emusim_task", "--task", task, "--output", tmp_path / "out",
-                                     "--no-figures"), task)
-    assert want.startswith("parameter 'no_such_parameter' is unknown")
+def test_unknown_condition_names_it(tmp_path):
+    got, want, task = unknown_condition(tmp_path)
+    assert got.endswith(want), got
+
+
+@pytest.mark.xfail(strict=True, reason="BUGS-py.md 2: run_task puts the task file before the message, the tool does not")
+def test_unknown_condition_message_is_the_tools(tmp_path):
+    got, want, task = unknown_condition(tmp_path)
+    assert got == want
+
+
+def test_unknown_override_parameter():
+    """No tool takes an override (the tool's nearest input is a task-file row, whose message names
+    the file's line): the error names the parameter and lists the task type's parameters."""
     with pytest.raises(emusim.Error) as e:
         emusim.run_task("handwheel", conditions=["rigid_suited"], no_such_parameter=1.0)
-    assert str(e.value).endswith(want), str(e.value)
+    message = str(e.value)
+    assert "'no_such_parameter'" in message
+    assert "turn_duration" in message and "settle_duration" in message
 
 
 def test_override_out_of_bounds():
@@ -73,7 +85,7 @@ def test_unknown_sweep_name(tmp_path):
     want = tool_error("emusim_sweep", "--sweep", "no_such_sweep", "--output", tmp_path / "out")
     with pytest.raises(emusim.Error) as e:
         emusim.run_sweep("no_such_sweep", str(tmp_path / "py"))
-    assert str(e.value) == without_usage_hint(want)
+    assert str(e.value) == as_argument(want, "sweep")
     assert not (tmp_path / "py").exists()
 
 
@@ -163,10 +175,6 @@ def test_value_errors():
 
     time_s, coordinates, angle_rad = reach(20)
     with pytest.raises(ValueError):
-        emusim.inverse_dynamics(time_s, coordinates, angle_rad=angle_rad[:, :-1])        # C mismatch
-    with pytest.raises(ValueError):
-        emusim.inverse_dynamics(time_s[:-1], coordinates, angle_rad=angle_rad)           # N mismatch
-    with pytest.raises(ValueError):
         emusim.inverse_dynamics(time_s, coordinates, angle_rad=angle_rad, angle_deg=np.degrees(angle_rad))
     with pytest.raises(ValueError):
         emusim.inverse_dynamics(time_s, coordinates)
@@ -174,3 +182,27 @@ def test_value_errors():
     rec = {"time_s": np.arange(5.0), "angle_deg": np.arange(5.0), "torque_Nm": np.arange(4.0)}
     with pytest.raises(ValueError):
         emusim.identify_suit_joint(rec["time_s"], rec["angle_deg"], rec["torque_Nm"])
+
+
+@pytest.mark.xfail(strict=True, raises=RuntimeError,
+                   reason="BUGS-py.md 1: the shape check's ValueError fails to format (pybind11 RuntimeError)")
+@pytest.mark.parametrize("case", ["columns", "frames", "one-dimensional"])
+def test_inverse_dynamics_shape_mismatch_is_a_value_error(case):
+    time_s, coordinates, angle_rad = reach(20)
+    args = {"columns": (time_s, coordinates, angle_rad[:, :-1].copy()),
+            "frames": (time_s[:-1].copy(), coordinates, angle_rad),
+            "one-dimensional": (time_s, coordinates, angle_rad[:, 0].copy())}[case]
+    with pytest.raises(ValueError):
+        emusim.inverse_dynamics(args[0], args[1], angle_rad=args[2])
+
+
+def test_inverse_dynamics_column_errors():
+    time_s, coordinates, angle_rad = reach(20)
+    with pytest.raises(emusim.Error) as e:
+        emusim.inverse_dynamics(time_s, coordinates[:-1] + [coordinates[0]], angle_rad=angle_rad)
+    assert f"'{coordinates[0]}' appears twice" in str(e.value)
+    with pytest.raises(emusim.Error) as e:
+        emusim.inverse_dynamics(time_s, coordinates[:-1] + ["no_such_coordinate"], angle_rad=angle_rad)
+    assert "'no_such_coordinate' matches no coordinate" in str(e.value)
+    with pytest.raises(ValueError):
+        emusim.inverse_dynamics(time_s, coordinates, angle_rad=angle_rad, feet="left")

@@ -32,8 +32,8 @@ def test_run_task_releases_the_gil():
     counter.start()
     try:
         start = time.monotonic()
-        # About 1-3 s: the short turn, then one second held.
-        emusim.run_task("handwheel", conditions=["rigid_suited"], turn_duration=1.0, settle_duration=1.0)
+        # About 2 s on an idle machine (5 s loaded): a 1 s turn, then 4 s held.
+        emusim.run_task("handwheel", conditions=["rigid_suited"], turn_duration=1.0, settle_duration=4.0)
         end = time.monotonic()
     finally:
         stop.set()
@@ -47,9 +47,10 @@ def test_run_task_releases_the_gil():
     assert max(gaps) < 0.25, max(gaps)
 
 
-def interrupted(code, cwd):
-    """Runs CODE in a child interpreter, sends SIGINT SIGINT_AFTER_S after it prints 'started',
-    returns (exit code, stdout, seconds from the signal to the exit)."""
+def interrupted(code, cwd, ready=None):
+    """Runs CODE in a child interpreter, sends SIGINT SIGINT_AFTER_S after it prints 'started'
+    (or, with READY, once READY() is true, polled for up to a minute), returns (exit code, stdout,
+    stderr, seconds from the signal to the exit)."""
     script = textwrap.dedent("""
         import signal, sys
         signal.signal(signal.SIGINT, signal.default_int_handler)   # even if ctest ignores SIGINT
@@ -67,7 +68,12 @@ def interrupted(code, cwd):
     try:
         line = child.stdout.readline()
         assert line == "started\n", line + child.stderr.read()
-        time.sleep(SIGINT_AFTER_S)
+        if ready is None:
+            time.sleep(SIGINT_AFTER_S)
+        else:
+            deadline = time.monotonic() + 60
+            while not ready() and child.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.02)
         assert child.poll() is None, "the call ended before the signal: make it longer"
         child.send_signal(signal.SIGINT)
         sent = time.monotonic()
@@ -89,21 +95,24 @@ def test_ctrl_c_stops_run_task(tmp_path):
 
 
 def test_ctrl_c_stops_run_sweep_and_a_second_call_resumes(tmp_path):
-    # Four runs of about 1-3 s each (a 1 s turn, 1 s held) on one thread.
-    shipped_task_copy("handwheel", tmp_path, turn_duration=1, settle_duration=1)
+    # Four runs of about 2 s each (5 s loaded: a 1 s turn, 4 s held) on one thread; SIGINT as
+    # soon as the first is complete, so that one is kept and the others are not.
+    shipped_task_copy("handwheel", tmp_path, turn_duration=1, settle_duration=4)
     sweep = tmp_path / "sweep.csv"
     sweep.write_text("parameter,value,unit,source\n"
                      "task,handwheel.csv,-,the shipped handwheel shortened\n"
                      "conditions,rigid_suited,-,one condition\n"
                      "grid:wheel_mass,1 2 3 4,kg,four runs\n")
     out_dir = tmp_path / "out"
+    runs = [f"r{i:04d}" for i in range(4)]
+    finished = lambda: {r for r in runs if (out_dir / "runs" / r / "DONE").exists()}
     code, out, err, seconds = interrupted(
-        f'emusim.run_sweep({str(sweep)!r}, {str(out_dir)!r}, jobs=1)\n', tmp_path)
+        f'emusim.run_sweep({str(sweep)!r}, {str(out_dir)!r}, jobs=1)\n', tmp_path,
+        ready=lambda: len(finished()) >= 1)
     assert code == 42, (code, out, err)
     assert seconds < STOP_WITHIN_S, seconds
-    runs = [f"r{i:04d}" for i in range(4)]
-    done = {r for r in runs if (out_dir / "runs" / r / "DONE").exists()}
-    assert len(done) < 4, "every run finished before the interrupt: the test proves nothing"
+    done = finished()
+    assert 1 <= len(done) < 4, done
     assert not (out_dir / "sweep.csv").exists() or "missing" in (out_dir / "sweep.csv").read_text()
     stamps = {r: os.stat(out_dir / "runs" / r / "DONE").st_mtime_ns for r in done}
 

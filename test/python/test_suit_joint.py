@@ -142,13 +142,14 @@ def test_history_api_shapes_and_copies():
     assert k == len(h.turning_points_deg) and k >= 2
     assert_float64_array(h.turning_points_deg, (k,))
     assert_float64_array(h.turning_torques_Nm, (k,))
-    assert h.input_deg == mid + 5 and h.rising is True
+    # The history keeps radians: input_deg is deg -> rad -> deg, an ulp or two off.
+    assert h.input_deg == pytest.approx(mid + 5, abs=1e-12) and h.rising is True
 
     for c in (h.copy(), copy.copy(h)):
         assert c == h and c is not h
         m.advance(c, m.min_angle_deg)          # moving the copy leaves the original where it was
         assert c != h
-        assert h.input_deg == mid + 5 and len(h) == k
+        assert h.input_deg == pytest.approx(mid + 5, abs=1e-12) and len(h) == k
 
     # torque_Nm only looks; trace(history=h) starts from a copy.
     snapshot = h.copy()
@@ -169,10 +170,10 @@ def test_history_api_shapes_and_copies():
 def test_history_starts_on_its_branch_by_default():
     m = emusim.SuitJointModel.from_major_loop("elbow")
     up, down = m.history(branch="ascending"), m.history(branch="descending")
-    assert up.input_deg == m.min_angle_deg and up.rising
-    assert down.input_deg == m.max_angle_deg and not down.rising
+    assert up.input_deg == pytest.approx(m.min_angle_deg, abs=1e-12) and up.rising
+    assert down.input_deg == pytest.approx(m.max_angle_deg, abs=1e-12) and not down.rising
     at = m.history(branch="ascending", angle_deg=30.0)
-    assert at.input_deg == 30.0
+    assert at.input_deg == pytest.approx(30.0, abs=1e-12)
 
 
 def test_identify_suit_joint_equals_the_tool(tmp_path):
@@ -201,13 +202,19 @@ def test_identify_suit_joint_equals_the_tool(tmp_path):
         assert_float64_array(ident.major_loop[key], (len(loop[key]),))
         assert ident.major_loop[key].tolist() == floats(loop[key]).tolist(), key
 
-    # The identified model replayed on the recorded angles is the tool's replay, to the bit.
-    replay = csv_columns(tmp_path / "ident" / "joint_replay.csv")
+    # The tool replays the model it loads back from its reversal-curve file: that model, loaded
+    # by Python, gives the tool's replay to the bit, on the recording's own angles.
+    replay = floats(csv_columns(tmp_path / "ident" / "joint_replay.csv")["torque_model_Nm"])
+    written = emusim.SuitJointModel.from_reversal_curves(str(tmp_path / "ident" / "joint_reversal_curves.csv"))
+    assert written.trace(angle_deg=rec["angle_deg"], branch=ident.initial_branch).tolist() == replay.tolist()
+    # ident.model is the surface in memory, before the file: the same model up to the rounding
+    # of building it another way (measured 2026-12-24: 292 of 4559 samples differ, by at most
+    # 5.3e-15 N m). 1e-12 N m is 200 times that and 1e-11 of the torques (up to 10 N m).
     model = ident.model
     assert model.min_angle_deg == report["min_angle_deg"]
     assert model.max_angle_deg == report["max_angle_deg"]
-    replayed = model.trace(angle_deg=floats(replay["angle_deg"]), branch=ident.initial_branch)
-    assert replayed.tolist() == floats(replay["torque_model_Nm"]).tolist()
+    replayed = model.trace(angle_deg=rec["angle_deg"], branch=ident.initial_branch)
+    np.testing.assert_allclose(replayed, replay, rtol=0, atol=1e-12)
 
 
 def test_identify_suit_joint_options_reach_the_identification(tmp_path):

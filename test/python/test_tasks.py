@@ -167,13 +167,13 @@ def test_net_torque_is_active_plus_passive(both):
 
 
 def test_interval_override(tmp_path):
-    """interval_s is --interval: the same short task recorded every 0.05 s."""
+    """interval_s is --interval: the same short task recorded every 0.005 s."""
     task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
     run_tool("emusim_task", "--task", task, "--output", tmp_path / "cli", "--conditions", "rigid_suited",
-             "--interval", "0.05", "--no-figures")
-    r = emusim.run_task(str(task), conditions=["rigid_suited"], interval_s=0.05)["rigid_suited"]
+             "--interval", "0.005", "--no-figures")
+    r = emusim.run_task(str(task), conditions=["rigid_suited"], interval_s=0.005)["rigid_suited"]
     _, _, data = read_storage(tmp_path / "cli" / "rigid_suited" / "inverse_dynamics.sto")
-    assert len(r.time_s) == 31
+    assert len(r.time_s) == 301
     assert r.time_s.tolist() == data[:, 0].tolist()
     assert r.joint_torque_Nm.tolist() == data[:, 1:].tolist()
     assert r.task == "handwheel"
