@@ -26,7 +26,7 @@ function(emusim_python_test name file)
   set(test python.${name})
   add_test(NAME ${test}
     COMMAND ${EMUSIM_PYTHON} -m pytest -q -p no:cacheprovider
-      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp/${name} ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp-${name} ${CMAKE_CURRENT_SOURCE_DIR}/${file}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test} PROPERTIES ENVIRONMENT "${python_env}")
 endfunction()

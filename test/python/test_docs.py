@@ -1,11 +1,10 @@
-"""The ```python blocks of docs/python.md (and of README.md, once it has some) run as written, in
-order, in one namespace per page, in a scratch folder: the page's examples are code that works
-against this build, not prose."""
+"""The ```python blocks of docs/python.md (and of README.md, once it has some) run as written: each
+block on its own, as a script in a scratch folder (as test/docs/run_doc_block.sh runs a marked
+block), so every block is complete and works against this build."""
 import os
 import re
 import subprocess
 import sys
-import textwrap
 
 import pytest
 
@@ -29,27 +28,16 @@ def python_blocks(path):
     return blocks
 
 
-RUNNER = textwrap.dedent("""
-    import json, sys
-    page, blocks = sys.argv[1], json.load(open(sys.argv[2]))
-    namespace = {"__name__": "__main__"}
-    for line, source in blocks:
-        exec(compile(source, f"{page}:{line}", "exec"), namespace)
-    print(f"{page}: {len(blocks)} python blocks ran")
-""")
-
-
 @pytest.mark.parametrize("page", PAGES)
 def test_python_blocks_run(tmp_path, page):
-    path = SOURCE_DIR / page
-    blocks = python_blocks(path)
+    blocks = python_blocks(SOURCE_DIR / page)
     if page == "README.md" and not blocks:
         pytest.skip("README.md has no ```python block yet")
     assert blocks, f"{page} has no ```python block"
-    import json
-    (tmp_path / "blocks.json").write_text(json.dumps(blocks))
     env = dict(os.environ, MPLBACKEND="Agg")
-    done = subprocess.run([sys.executable, "-c", RUNNER, page, str(tmp_path / "blocks.json")],
-                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=240)
-    assert done.returncode == 0, f"{page}: a block failed\n{done.stdout}\n{done.stderr}"
-    print(done.stdout)
+    for line, source in blocks:
+        script = tmp_path / f"block_{line}.py"
+        script.write_text(source)
+        done = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=env, capture_output=True,
+                              text=True, timeout=240)
+        assert done.returncode == 0, f"{page}:{line}: the block failed\n{done.stdout}\n{done.stderr}"

@@ -183,3 +183,38 @@ def test_a_task_files_own_conditions_by_default(tmp_path):
     task = shipped_task_copy("handwheel", tmp_path, conditions="rigid_suited", **SHORT_HANDWHEEL)
     results = emusim.run_task(str(task))
     assert list(results) == ["rigid_suited"]
+
+
+@pytest.mark.parametrize("options,kwargs", [
+    (["--replay"], {"replay": True}),
+    (["--thesis-start"], {"thesis_start": True}),
+    (["--split-minimises", "net"], {"split_minimises": "net"}),
+    (["--strength", "shipped"], {"strength": "shipped"}),
+])
+def test_run_options_equal_the_tools(tmp_path, options, kwargs):
+    """Each keyword is the emusim_task option of that name: the same torques and checks."""
+    task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
+    run_tool("emusim_task", "--task", task, "--output", tmp_path / "cli", "--conditions", "rigid_suited",
+             "--no-figures", *options)
+    r = emusim.run_task(str(task), conditions=["rigid_suited"], **kwargs)["rigid_suited"]
+    _, _, data = read_storage(tmp_path / "cli" / "rigid_suited" / "inverse_dynamics.sto")
+    assert r.joint_torque_Nm.tolist() == data[:, 1:].tolist()
+    header, rows = read_csv(tmp_path / "cli" / "checks.csv")
+    cells = dict(zip(header, rows[0]))
+    assert r.replay_max_angle_error_deg == float(cells["replay_max_angle_error_deg"])
+    assert r.energy["energy_residual_J"] == float(cells["energy_residual_J"])
+    if kwargs == {"replay": True}:
+        # The round trip ran: its error is a small non-negative angle, not the -1 of "not run".
+        assert 0.0 <= r.replay_max_angle_error_deg < 1.0
+    else:
+        # And the option changed the run (a keyword that did nothing would fail here).
+        default = emusim.run_task(str(task), conditions=["rigid_suited"])["rigid_suited"]
+        assert r.joint_torque_Nm.tolist() != default.joint_torque_Nm.tolist(), kwargs
+
+
+def test_module_facts():
+    assert emusim.__version__ == "0.1.0"
+    from conftest import MODELS_DIR
+    import os
+    assert os.path.samefile(emusim.models_dir(), MODELS_DIR)
+    assert emusim.shipped_tasks() == sorted(p.stem for p in (MODELS_DIR / "tasks").glob("*.csv"))
