@@ -84,18 +84,16 @@ def test_checks_energy_and_drive_equal_checks_csv(both):
                     "environment_work_J", "energy_residual_J"):
             assert r.energy[key] == float(cells[key]), key
         assert r.replay_max_angle_error_deg == -1.0 == float(cells["replay_max_angle_error_deg"])
-        # Every check's value and tolerance are checks.csv's cells of that name.
-        matched = 0
-        for name, check in r.checks.items():
-            assert set(check) >= {"value", "tolerance", "passed"}, name
-            assert isinstance(check["passed"], bool)
-            if name in cells:
-                assert check["value"] == float(cells[name]), name
-                matched += 1
-            if "tolerance_" + name in cells:
-                assert check["tolerance"] == float(cells["tolerance_" + name]), name
+        # The checks are checks.csv's tolerance_* columns: each value is the cell of its name
+        # (abs_X: |X|), each tolerance the tolerance_ cell, passed is value <= tolerance.
         tolerated = [h[len("tolerance_"):] for h in header if h.startswith("tolerance_")]
-        assert matched >= len(tolerated) - 1, (sorted(r.checks), tolerated)
+        assert sorted(r.checks) == sorted(tolerated)
+        for name, check in r.checks.items():
+            assert set(check) == {"value", "tolerance", "passed"}, name
+            value = float(cells[name]) if name in cells else abs(float(cells[name[len("abs_"):]]))
+            assert check["value"] == value, name
+            assert check["tolerance"] == float(cells["tolerance_" + name]), name
+            assert check["passed"] is (check["value"] <= check["tolerance"]), name
         assert r.valid is all(c["passed"] for c in r.checks.values())
 
 
@@ -118,6 +116,8 @@ def test_series_equal_the_condition_files(both):
             for axis, a in zip("xyz", range(3)):
                 assert r.points_m[:, p, a].tolist() == floats(points[f"{point}_{axis}_m"]).tolist()
         assert r.drive_progress.shape == (n,)
+        # The drive per frame, in the drive's unit: from 0 to the final value of checks.csv.
+        assert r.drive_progress[0] == 0.0 and r.drive_progress[-1] == r.drive["final"]
 
 
 def test_suit_series_equal_suit_joints_csv(both):
