@@ -6,6 +6,11 @@ emusim_base_packages=(cmake make g++ libsimbody-dev liburdfdom-dev liburdfdom-to
 # What only the CTest suite needs besides: a single-node Slurm cluster for the sweep engine's
 # end-to-end test (test/slurm).
 emusim_test_packages=(slurm-wlm munge)
+# The Python package (python/, docs/python.md): pybind11 and Python's headers to build it; pytest,
+# nbconvert with a kernel and pandas for its tests and notebook. Installed by the test and install
+# commands (not by `run`); without them the Python package is not built and its tests are skipped.
+emusim_python_packages=(pybind11-dev python3-dev python3-numpy python3-pytest jupyter-nbconvert python3-ipykernel
+                        python3-nbformat python3-pandas)
 emusim_install_missing() {
   local missing=() p sudo=""
   for p in "$@"; do

@@ -3,8 +3,8 @@
 #   run   - runs the main job: the Spartan payload study (thesis sections 3.3.2 and 4.2), four
 #           conditions, into results/spartan_payload/
 #   test  - runs the whole CTest suite
-#   install PREFIX - builds what an install needs (the libraries, every program and script; no
-#           tests) and installs into PREFIX. A PREFIX that does not exist yet is filled beside it
+#   install PREFIX - builds what an install needs (the libraries, every program and script, the
+#           Python package; no tests) and installs into PREFIX. A PREFIX that does not exist yet is filled beside it
 #           and renamed into place when complete, so a failed install leaves no PREFIX at all; into
 #           an existing PREFIX (/usr/local, say) the install starts only when every file is built.
 # Environment: EMUSIM_BUILD_DIR (default ./build), EMUSIM_WERROR=ON|OFF (default OFF).
@@ -17,6 +17,8 @@ fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$root/cmake/install_packages.sh"
 emusim_install_missing "${emusim_base_packages[@]}"
+# Before configuring: the Python package is built only when CMake finds pybind11.
+if [[ "$mode" != run ]]; then emusim_install_missing "${emusim_python_packages[@]}"; fi
 build=${EMUSIM_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
 if [[ "$mode" == run ]]; then

@@ -28,8 +28,12 @@ sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-om
 if [[ "$mode" == asan || "$mode" == all ]]; then
   build=${EMUSIM_ASAN_BUILD_DIR:-$root/build-asan}
   start=$SECONDS
-  # -O1: the sanitizers' usual level; -g1 for symbolized reports.
+  # -O1: the sanitizers' usual level; -g1 for symbolized reports. No Python package: an
+  # instrumented module would need the sanitizer runtime preloaded into an uninstrumented python3,
+  # and the code under it is the libraries', which this lane tests through their own tests (the
+  # Python tests report themselves skipped here).
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}" -DEMUSIM_TEST_TIME_SCALE=10 \
+    -DEMUSIM_BUILD_PYTHON=OFF \
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers"
   cmake --build "$build" -j"$jobs"

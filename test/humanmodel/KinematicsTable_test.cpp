@@ -131,3 +131,43 @@ TEST_CASE("every missing coordinate column is named in one error, with the file"
                         Catch::Contains("3 of the 31 coordinates"));
   std::remove(three.c_str());
 }
+
+TEST_CASE("a table from memory equals the file with the same numbers, in radians and in degrees") {
+  const auto model = arm();
+  const auto rad = KinematicsTable::readFile(dataFile("two_link_arm_motion_rad.csv"));
+  const auto fromFile = rad.toCoordinates(*model);
+  std::vector<std::vector<double>> columns(static_cast<std::size_t>(fromFile.q.ncol())), degrees = columns;
+  std::vector<std::string> labels;
+  for (int c = 0; c < fromFile.q.ncol(); ++c) {
+    labels.push_back(model->getCoordinates()[static_cast<std::size_t>(c)].name);
+    for (int r = 0; r < fromFile.q.nrow(); ++r) {
+      columns[static_cast<std::size_t>(c)].push_back(fromFile.q(r, c));
+      degrees[static_cast<std::size_t>(c)].push_back(fromFile.q(r, c) * 180.0 / M_PI);
+    }
+  }
+  const auto memory = KinematicsTable::fromColumns("arrays", fromFile.time_s, labels, columns, false).toCoordinates(*model);
+  CHECK(maxAbs(memory.q - fromFile.q) == 0);  // the same numbers through the same spline: bit for bit
+  CHECK(maxAbs(memory.qdot - fromFile.qdot) == 0);
+  CHECK(maxAbs(memory.qddot - fromFile.qddot) == 0);
+  // Degrees: x * 180/pi * pi/180 is x within an ulp or two. The GCV spline chooses its smoothing
+  // by minimising a criterion, which those ulps move a little: the accelerations then differ by
+  // 7e-8 of their largest value (measured), so 1e-6 of it is required, speeds likewise.
+  const auto deg = KinematicsTable::fromColumns("arrays", fromFile.time_s, labels, degrees, true).toCoordinates(*model);
+  CHECK(deg.speedsFromSpline == fromFile.speedsFromSpline);
+  CHECK(maxAbs(deg.q - fromFile.q) < 1e-14);
+  CHECK(maxAbs(deg.qdot - fromFile.qdot) < 1e-6 * maxAbs(fromFile.qdot));
+  CHECK(maxAbs(deg.qddot - fromFile.qddot) < 1e-6 * maxAbs(fromFile.qddot));
+}
+
+TEST_CASE("a table from memory rejects what a file would be rejected for, naming the source and frame") {
+  using Catch::Matchers::Contains;
+  const std::vector<double> t{0, 0.1, 0.2};
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", t, {"a"}, {{0, 1}}, false), Contains("column 'a' has 2 values for 3 frames"));
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", t, {"a"}, {{0, NAN, 1}}, false),
+                    Contains("arrays: column 'a' at frame 2") && Contains("not a finite number"));
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", t, {"a", "a"}, {{0, 1, 2}, {0, 1, 2}}, false), Contains("appears twice"));
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", {0, 0.2, 0.1}, {"a"}, {{0, 1, 2}}, false),
+                    Contains("arrays:3: time must increase strictly"));
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", {}, {"a"}, {{}}, false), Contains("no frames"));
+  CHECK_THROWS_WITH(KinematicsTable::fromColumns("arrays", t, {"a"}, {}, false), Contains("1 labels but 0 columns"));
+}

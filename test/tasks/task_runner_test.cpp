@@ -3,11 +3,13 @@
 #include "emusim/foundation/Error.h"
 #include "emusim/tasks/HandwheelTask.h"
 #include "emusim/tasks/PathMotion.h"
+#include "emusim/tasks/TaskBatch.h"
 #include "emusim/tasks/TaskDefinition.h"
 #include "emusim/tasks/TaskRunner.h"
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "OneSecondWheel.h"
@@ -133,4 +135,42 @@ TEST_CASE("A task file's locks hold one coordinate of a ball joint, its holds on
     CHECK(range("r_shoulder_flexion") > 1e-3);   // the same ball joint's other coordinates move
     CHECK(range("r_elbow_flexion") > 1e-3);
   }
+}
+
+TEST_CASE("A stop request ends the task pool with Stopped: before it starts, inside a running job, between jobs") {
+  const auto task = std::make_shared<const HandwheelTask>(wheel(), "wheel");
+  TaskOptions o;
+  o.condition = TaskCondition::fromName("rigid_suited");
+  const std::vector<TaskJob> jobs{{task, o}, {task, o}};
+  std::size_t finished = 0;
+  std::vector<std::string> failed;
+  const auto onDone = [&](std::size_t, TaskRun&) { ++finished; };
+  const auto onFailed = [&](std::size_t, const std::string& m) { failed.push_back(m); };
+  SECTION("requested before: no job runs") {
+    StopRequest stop;
+    stop.request();
+    CHECK_THROWS_AS(runTasks(jobs, 2, false, {}, nullptr, &stop), Stopped);
+  }
+  SECTION("requested while the first job simulates (as a Python caller's Ctrl-C lands at any time)") {
+    // The progress reporter's clock is read at each progress report of the running job: it
+    // requests the stop there, and the job must end at its next check without a result.
+    StopRequest stop;
+    Progress::Options options;
+    std::ostringstream sink;
+    options.out = &sink;
+    options.clock_s = [&] {
+      stop.request();
+      return 0.0;
+    };
+    Progress progress("test", jobs.size(), "runs", options);
+    CHECK_THROWS_AS(runTaskJobs(jobs, 1, false, onDone, onFailed, true, &progress, &stop), Stopped);
+    CHECK(finished == 0);
+  }
+  SECTION("requested when the first job is done: the second does not start") {
+    StopRequest stop;
+    CHECK_THROWS_AS(runTaskJobs(jobs, 1, false, [&](std::size_t k, TaskRun& r) { onDone(k, r); stop.request(); },
+                                onFailed, true, nullptr, &stop), Stopped);
+    CHECK(finished == 1);
+  }
+  CHECK(failed.empty());  // a stopped job is not a failure
 }
