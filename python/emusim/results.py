@@ -24,6 +24,10 @@ class _Fields:
         """The attribute names."""
         return list(self._fields)
 
+    def to_dict(self):
+        """The attributes as a plain dict (the same arrays, not copies)."""
+        return dict(self._fields)
+
 
 class ConditionResult(_Fields):
     """One condition of a task run (emusim_task writes the same numbers into DIR/<condition>/).

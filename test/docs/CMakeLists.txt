@@ -4,8 +4,9 @@
 # - docs.command_checks_fail_on_the_fixture: the command checker and the runner on a fixture with
 #   an unmarked block, a block without a language, a marker naming no test and a failing command;
 # - docs.readme_at_most_250_lines: the README stays one screen;
-# - docs.commands_run_by_tests: every ```sh block is marked, and each marked block is run by the
-#   docs.run.* test it names (below), which extracts it from the page and runs it as written.
+# - docs.commands_run_by_tests: every ```sh and ```python block is marked, and each marked block is
+#   run by the docs.run.* test it names (below), which extracts it from the page and runs it as
+#   written (a python block as one script, with EMUSIM_PYTHON and the build tree's package).
 # (The ```cpp blocks: foundation.readme_snippets_match_their_files.)
 set(docs_checker ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py)
 add_test(NAME docs.links_hold COMMAND /usr/bin/python3 ${docs_checker} ${PROJECT_SOURCE_DIR})
@@ -28,9 +29,10 @@ function(emusim_doc_block name)
   cmake_parse_arguments(ARG "" "REUSES" "PAGES;LABELS;NEEDS" ${ARGN})
   foreach(target ${ARG_NEEDS})
     if(NOT TARGET ${target})
-      # Only EMUSIM_BUILD_EXAMPLES=OFF leaves a program out; otherwise a missing target is a
-      # misnamed one (a renamed program once left four of these tests undefined, and unnoticed).
-      if(EMUSIM_BUILD_EXAMPLES)
+      # Only EMUSIM_BUILD_EXAMPLES=OFF leaves a program out, and only a missing pybind11 the Python
+      # package (emusim_python); otherwise a missing target is a misnamed one (a renamed program
+      # once left four of these tests undefined, and unnoticed).
+      if(EMUSIM_BUILD_EXAMPLES AND NOT (target STREQUAL "emusim_python" AND NOT EMUSIM_PYTHON_MODULE))
         message(FATAL_ERROR "test/docs: docs.run.${name} needs the program target '${target}', which this build does not define")
       endif()
       set(docs_not_built "${docs_not_built},docs.run.${name}" PARENT_SCOPE)
@@ -49,11 +51,14 @@ function(emusim_doc_block name)
   add_test(NAME ${test}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_block.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
       ${CMAKE_CURRENT_BINARY_DIR}/${work} ${test} ${pages})
+  # ```python blocks run with the configured Python and the build tree's package.
+  set(environment "EMUSIM_PYTHON=${EMUSIM_PYTHON}")
   set_tests_properties(${test} PROPERTIES FIXTURES_SETUP docs_${name})
   if(ARG_REUSES)
-    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED docs_${ARG_REUSES}
-                                            ENVIRONMENT DOC_BLOCK_REUSE_WORK=1)
+    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED docs_${ARG_REUSES})
+    list(APPEND environment DOC_BLOCK_REUSE_WORK=1)
   endif()
+  set_tests_properties(${test} PROPERTIES ENVIRONMENT "${environment}")
   emusim_time_limit(${test} limit)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${limit})
   if(ARG_LABELS)

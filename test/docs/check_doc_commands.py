@@ -2,10 +2,11 @@
 """Every command block of the documentation is run by a CTest, as it is written.
 
 Over ROOT/README.md and ROOT/docs/**/*.md:
-- every fenced block names its language: sh (commands a reader runs), text (output, synopses
+- every fenced block names its language: sh (commands a reader runs), python (a script a reader
+  runs, with the Python package), text (output, synopses
   with placeholders, folder trees), csv (file contents), cpp (snippets, checked by
   check_readme_snippets.sh), cmake (a CMakeLists fragment);
-- every ```sh block comes right after a marker line, either
+- every ```sh and ```python block comes right after a marker line, either
     <!-- run-by-test: NAME -->       NAME is a CTest of BUILD_DIR whose command is
                                      test/docs/run_doc_block.sh with NAME and this page, so the test
                                      extracts the marked blocks from the page and runs them, or
@@ -23,7 +24,8 @@ import re
 import subprocess
 import sys
 
-LANGUAGES = {'sh', 'text', 'csv', 'cpp', 'cmake'}
+LANGUAGES = {'sh', 'python', 'text', 'csv', 'cpp', 'cmake'}
+RUNNABLE = {'sh', 'python'}  # blocks a reader runs: each is marked
 RUN = re.compile(r'^<!-- run-by-test: (\S+) -->$')
 NOT_RUN = re.compile(r'^<!-- not-run-by-test: (.+\S) -->$')
 
@@ -59,7 +61,7 @@ def main(argv):
                 faults.append(f'{where}: a fenced block must name its language, one of '
                               f'{", ".join(sorted(LANGUAGES))} (found "{language}")')
                 continue
-            if language != 'sh':
+            if language not in RUNNABLE:
                 continue
             if m := RUN.match(marker):
                 name = m.group(1)
@@ -77,7 +79,7 @@ def main(argv):
             elif m := NOT_RUN.match(marker):
                 not_run.append(f'{where}: {m.group(1)}')
             else:
-                faults.append(f'{where}: a ```sh block needs the line "<!-- run-by-test: NAME -->" or '
+                faults.append(f'{where}: a ```{language} block needs the line "<!-- run-by-test: NAME -->" or '
                               f'"<!-- not-run-by-test: REASON -->" right before it')
     for name in sorted(n for n in commands if n.startswith('docs.run.')):
         if name not in ran:

@@ -3,7 +3,8 @@
 # `bash cmake/quickstart.sh run` (which builds only the study program), then
 #   1. a plain `cmake --install build --prefix P` refuses, names a missing file, copies nothing;
 #   2. `bash cmake/quickstart.sh install P` builds what is missing and installs, and the installed
-#      programs run (--version; a short task with its figures, from the installed scripts);
+#      programs run (--version; a short task with its figures, from the installed scripts), and
+#      `import emusim` works from P (the Python package on P's libraries and models);
 #   3. a failing `quickstart.sh install` into a new prefix leaves no prefix behind.
 # usage: install_after_quickstart_test.sh SOURCE_DIR
 set -euo pipefail
@@ -45,6 +46,18 @@ ls "$work"/prefix.partial-* > /dev/null 2>&1 && fail "a staging folder was left 
 "$work/prefix/bin/emusim_task" --task handwheel --conditions rigid_unsuited --jobs 1 --output "$work/task" > "$work/task.log" 2>&1 ||
   { tail -5 "$work/task.log" >&2; fail "the installed emusim_task failed"; }
 [[ -s "$work/task/figures/figure_torques.png" ]] || fail "the installed emusim_task drew no figures"
+
+# The Python package (quickstart.sh install installs pybind11 first): importable from the prefix
+# with the one line docs/python.md gives, on the installed libraries and models (not the build's).
+site=$(echo "$work"/prefix/lib/python3*/site-packages)
+[[ -f "$site/emusim/__init__.py" ]] || fail "the install has no Python package under lib/python3*/site-packages"
+models=$(cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c "import emusim; print(emusim.models_dir())") ||
+  fail "python3 -c 'import emusim' fails from the installed prefix"
+[[ "$models" == "$work/prefix/share/emusim/models" ]] || fail "the installed package uses the models in $models"
+(cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c "
+import emusim
+t = emusim.SuitJointModel.from_major_loop('elbow').trace(angle_deg=[0.0, 60.0, 30.0])
+assert t.shape == (3,), t") || fail "the installed Python package cannot trace the elbow"
 
 # 3. A failing install into a new prefix leaves nothing: a prefix whose parent is a file.
 touch "$work/not_a_folder"
