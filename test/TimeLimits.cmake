@@ -94,6 +94,7 @@ set(EMUSIM_TIME_LIMITS
   "fuzz.dynamometer: seeds and regression inputs replay cleanly|0.1|30"
   "fuzz.task_file: seeds and regression inputs replay cleanly|0.1|30"
   "bench.preisach_benchmark_runs|0.1|30"
+  "bench.python_vs_tools_runs|1.3|30"
   # tools: every program's command line (ctest -j2 of the whole quick suite, 2026-12-24)
   "command_line_tests|0.1|30"
   "tools.emusim_task_command_line|2.4|30"

@@ -20,4 +20,13 @@ if(TARGET emusim::humanmodel)
 endif()
 add_subdirectory(dart_inverse_dynamics)
 
+# The Python package against the tools (python/bench/python_vs_tools.py, a timed run read by hand):
+# a smoke run on small inputs, so the script keeps working.
+if(EMUSIM_PYTHON_MODULE)
+  add_test(NAME bench.python_vs_tools_runs
+    COMMAND ${EMUSIM_PYTHON} ${PROJECT_SOURCE_DIR}/python/bench/python_vs_tools.py ${PROJECT_BINARY_DIR}/bin
+      --angles 1000 --repeat 1)
+  set_tests_properties(bench.python_vs_tools_runs PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
+
 emusim_time_limits_here()
