@@ -8,8 +8,8 @@ def run_task(task, conditions=None, *, interval_s=0.01, jobs=None, thesis_start=
     """Runs a task under its conditions, as emusim_task does, and returns {condition: ConditionResult}.
 
     task: a shipped task's name (emusim.shipped_tasks()) or a task-file path.
-    conditions: list of rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited
-        (default: the task file's).
+    conditions: list of rigid_unsuited, rigid_suited, compliant_unsuited, compliant_suited, or
+        one of them (default: the task file's).
     interval_s: recording interval, s (it must divide the task's duration).
     jobs: threads (default: all cores). thesis_start: start in the file's posture as it is, not in
         static equilibrium. replay: also run the inverse-to-forward dynamics round trip.
@@ -19,6 +19,8 @@ def run_task(task, conditions=None, *, interval_s=0.01, jobs=None, thesis_start=
         path_duration=5.0 (s), conditions-like lists as lists of names. An unknown name raises
         emusim.Error listing the task type's parameters.
     """
+    if isinstance(conditions, str):
+        conditions = [conditions]  # one condition's name
     runs = _emusim._run_task(task, conditions, interval_s, jobs, thesis_start, replay, split_minimises, strength,
                              **overrides)
     return {name: ConditionResult(fields) for name, fields in runs.items()}

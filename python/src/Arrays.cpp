@@ -14,8 +14,12 @@ std::vector<double> vectorOf(const DoubleArray& a, const std::string& name) {
 std::vector<std::vector<double>> columnsOf(const DoubleArray& a, const std::string& name, std::size_t rows,
                                            std::size_t columns) {
   if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(0)) != rows || static_cast<std::size_t>(a.shape(1)) != columns)
+  {
+    std::string shape;
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
     throw py::value_error(name + " must have the shape (" + std::to_string(rows) + ", " + std::to_string(columns) +
-                          ") (frames, coordinates), got " + std::string(py::str(py::make_tuple(a.request().shape))));
+                          ") (frames, coordinates), got (" + shape + (a.ndim() == 1 ? ",)" : ")"));
+  }
   std::vector<std::vector<double>> out(columns, std::vector<double>(rows));
   const double* d = a.data();
   for (std::size_t r = 0; r < rows; ++r)

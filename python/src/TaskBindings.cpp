@@ -74,7 +74,8 @@ const ParameterSpec& specOf(const std::string& path, const std::string& type, co
   std::string known;
   for (const auto* specs : {&own, &common})
     for (const ParameterSpec& p : *specs) known += (known.empty() ? "" : ", ") + p.name;
-  throw Error(path + ": task type '" + type + "' has no parameter '" + name + "'; its parameters: " + known);
+  throw Error("run_task keyword " + name + ": task type '" + type + "' (" + path + ") has no parameter '" + name +
+              "'; its parameters: " + known);
 }
 
 // The task definition, with the overrides written into a copy of the file (TaskFile::rewritten:
@@ -209,8 +210,9 @@ py::dict runTask(const std::string& task, const std::optional<std::vector<std::s
     for (std::size_t i = 0; i < names.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (names[i] == names[j]) throw Error("run_task: condition '" + names[i] + "' is given twice");
+    const std::vector<TaskJob> jobs = taskJobs(def, names, choices);  // an unknown condition: as emusim_task says it
     try {
-      return runTasks(taskJobs(def, names, choices), threads, replay, {}, nullptr, &stop);
+      return runTasks(jobs, threads, replay, {}, nullptr, &stop);
     } catch (const Stopped&) {
       throw;
     } catch (const Error& e) {
