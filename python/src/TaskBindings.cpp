@@ -210,9 +210,9 @@ py::dict runTask(const std::string& task, const std::optional<std::vector<std::s
     for (std::size_t i = 0; i < names.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (names[i] == names[j]) throw Error("run_task: condition '" + names[i] + "' is given twice");
-    const std::vector<TaskJob> jobs = taskJobs(def, names, choices);  // an unknown condition: as emusim_task says it
+    const std::vector<TaskJob> taskRuns = taskJobs(def, names, choices);  // an unknown condition: as emusim_task says it
     try {
-      return runTasks(jobs, threads, replay, {}, nullptr, &stop);
+      return runTasks(taskRuns, threads, replay, {}, nullptr, &stop);
     } catch (const Stopped&) {
       throw;
     } catch (const Error& e) {
