@@ -122,17 +122,18 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.break_points|101|420"
   "docs.run.spartan_results|57|240"
   # python (test/python: the module against the tools; python.skipped without the module).
-  # Measured 2026-12-24 with ctest -j2 -R python at load average 7-9 (other sessions' builds);
-  # idle they take a third of that (python.interrupts 12 s, python.notebook 6 s).
+  # Measured 2026-12-24 with ctest -j2 -R python at load average 7-11 (other sessions' builds);
+  # idle they take a third of that (python.interrupts 12 s, python.notebook 6 s); the largest of
+  # two such runs.
   "python.skipped|0.1|30"
   "python.suit_joint|1.9|30"
-  "python.tasks|13.6|60"
+  "python.tasks|18.4|80"
   "python.inverse_dynamics|3.8|30"
   "python.sweeps|6.4|30"
   "python.errors|2.7|30"
-  "python.interrupts|38|160"
-  "python.docs|13.8|60"
-  "python.notebook|17.4|80"
+  "python.interrupts|48|200"
+  "python.docs|14.4|60"
+  "python.notebook|22.4|90"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

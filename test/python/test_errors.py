@@ -45,24 +45,13 @@ def test_missing_task_file(tmp_path):
     assert str(e.value) == want
 
 
-def unknown_condition(tmp_path):
+def test_unknown_condition(tmp_path):
     task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
     want = tool_error("emusim_task", "--task", task, "--conditions", "no_such_condition",
                       "--output", tmp_path / "out")
     with pytest.raises(emusim.Error) as e:
         emusim.run_task(str(task), conditions=["no_such_condition"])
-    return str(e.value), want, task
-
-
-def test_unknown_condition_names_it(tmp_path):
-    got, want, task = unknown_condition(tmp_path)
-    assert got.endswith(want), got
-
-
-@pytest.mark.xfail(strict=True, reason="BUGS-py.md 2: run_task puts the task file before the message, the tool does not")
-def test_unknown_condition_message_is_the_tools(tmp_path):
-    got, want, task = unknown_condition(tmp_path)
-    assert got == want
+    assert str(e.value) == want
 
 
 def test_unknown_override_parameter():
@@ -184,16 +173,16 @@ def test_value_errors():
         emusim.identify_suit_joint(rec["time_s"], rec["angle_deg"], rec["torque_Nm"])
 
 
-@pytest.mark.xfail(strict=True, raises=RuntimeError,
-                   reason="BUGS-py.md 1: the shape check's ValueError fails to format (pybind11 RuntimeError)")
 @pytest.mark.parametrize("case", ["columns", "frames", "one-dimensional"])
 def test_inverse_dynamics_shape_mismatch_is_a_value_error(case):
+    # Was a RuntimeError from pybind11 formatting the message (BUGS-py.md 1, fixed in 55f97d8).
     time_s, coordinates, angle_rad = reach(20)
     args = {"columns": (time_s, coordinates, angle_rad[:, :-1].copy()),
             "frames": (time_s[:-1].copy(), coordinates, angle_rad),
             "one-dimensional": (time_s, coordinates, angle_rad[:, 0].copy())}[case]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError) as e:
         emusim.inverse_dynamics(args[0], args[1], angle_rad=args[2])
+    assert "shape" in str(e.value) or "dimension" in str(e.value), str(e.value)
 
 
 def test_inverse_dynamics_column_errors():

@@ -218,3 +218,11 @@ def test_module_facts():
     import os
     assert os.path.samefile(emusim.models_dir(), MODELS_DIR)
     assert emusim.shipped_tasks() == sorted(p.stem for p in (MODELS_DIR / "tasks").glob("*.csv"))
+
+
+def test_one_condition_by_name(tmp_path):
+    task = shipped_task_copy("handwheel", tmp_path, **SHORT_HANDWHEEL)
+    as_list = emusim.run_task(str(task), conditions=["rigid_suited"])
+    as_name = emusim.run_task(str(task), conditions="rigid_suited")
+    assert list(as_name) == ["rigid_suited"]
+    assert as_name["rigid_suited"].joint_torque_Nm.tolist() == as_list["rigid_suited"].joint_torque_Nm.tolist()
