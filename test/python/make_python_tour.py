@@ -15,12 +15,15 @@ CELLS = [
 
 The suit-joint model, a task run suited and unsuited, a payload study in a loop of `run_task`
 calls, and a small sweep. Every call here is the one the command-line tools make: the same
-inputs give the same numbers (test/python checks it). Run it from the build tree with the build's
-Python module on the path (docs/python.md):
+inputs give the same numbers (test/python checks it). Run it with the build's Python module on
+the path, from the source folder (docs/python.md; the path must be absolute, the kernel runs in
+`docs/`):
 
 ```text
-PYTHONPATH=build/python /usr/bin/python3 -m jupyter notebook docs/python-tour.ipynb
+PYTHONPATH=$PWD/build/python /usr/bin/python3 -m nbconvert --to notebook --execute --output-dir /tmp docs/python-tour.ipynb
 ```
+
+or open it in any Jupyter front end whose kernel is that Python with that `PYTHONPATH`.
 
 Units are in every name: `_deg`, `_rad`, `_Nm`, `_J`, `_s`, `_kg`."""),
     ("code", """\

@@ -32,19 +32,20 @@ def test_run_task_releases_the_gil():
     counter.start()
     try:
         start = time.monotonic()
-        # About 2 s on an idle machine (5 s loaded): a 1 s turn, then 4 s held.
-        emusim.run_task("handwheel", conditions=["rigid_suited"], turn_duration=1.0, settle_duration=4.0)
+        # About 3 s on an idle machine (10 s loaded): a 1 s turn, then 5 s held.
+        emusim.run_task("handwheel", conditions=["rigid_suited"], turn_duration=1.0, settle_duration=5.0)
         end = time.monotonic()
     finally:
         stop.set()
         counter.join()
     during = [t for t in ticks if start <= t <= end]
-    assert end - start > 0.5, "the run was too short to tell"
-    # Held GIL: no tick during the call. Released: one every 10 ms; allow gaps of 0.25 s for a
-    # loaded machine, which a held GIL (gaps of the whole call) could not meet.
+    assert end - start > 1.0, "the run was too short to tell"
+    # Held GIL: no tick during the call, one gap of the whole call (over 1 s). Released: a tick
+    # every 10 ms; a loaded machine (load average 11 on 2 cores) delays some, so gaps up to 0.5 s
+    # and a tick per 100 ms on average are allowed.
     assert len(during) >= (end - start) / 0.1, (len(during), end - start)
     gaps = [b - a for a, b in zip([start] + during, during + [end])]
-    assert max(gaps) < 0.25, max(gaps)
+    assert max(gaps) < 0.5, max(gaps)
 
 
 def interrupted(code, cwd, ready=None):
