@@ -45,6 +45,7 @@ def test_suited_equals_the_tool(motion):
     res = emusim.inverse_dynamics(time_s, coordinates, angle_rad=angle_rad, suit=True)
     n, c = FRAMES, len(coordinates)
     assert sorted(res.coordinates) == sorted(coordinates)
+    assert_float64_array(res.time_s, (FRAMES,))
     assert res.time_s.tolist() == data[:, 0].tolist() == time_s.tolist()
     assert_float64_array(res.moment, (n, c))
     assert_float64_array(res.moment_unsuited, (n, c))
