@@ -1,6 +1,7 @@
-"""The ```python blocks of docs/python.md (and of README.md, once it has some) run as written: each
-block on its own, as a script in a scratch folder (as test/docs/run_doc_block.sh runs a marked
-block), so every block is complete and works against this build."""
+"""The ```python blocks of docs/python.md run as written: each block on its own, as a script in a
+scratch folder (as test/docs/run_doc_block.sh runs a marked block), so every block is complete and
+works against this build. (README.md's are docs.run.python's; once that test runs this page's
+blocks too, this file can go.)"""
 import os
 import re
 import subprocess
@@ -10,7 +11,7 @@ import pytest
 
 from conftest import SOURCE_DIR
 
-PAGES = ["docs/python.md", "README.md"]
+PAGES = ["docs/python.md"]
 
 
 def python_blocks(path):
@@ -31,8 +32,6 @@ def python_blocks(path):
 @pytest.mark.parametrize("page", PAGES)
 def test_python_blocks_run(tmp_path, page):
     blocks = python_blocks(SOURCE_DIR / page)
-    if page == "README.md" and not blocks:
-        pytest.skip("README.md has no ```python block yet")
     assert blocks, f"{page} has no ```python block"
     env = dict(os.environ, MPLBACKEND="Agg")
     for line, source in blocks:
