@@ -116,7 +116,7 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.guide_task_types|0.8|30"
   "docs.run.readme_task|21.5|90"
   "docs.run.suit_cost|7.7|31"
-  "docs.run.python|3.0|30"
+  "docs.run.python|10.9|45"
   # docs.run.sweeps measured at load average 8-12 on the 2 cores (other sessions' builds), about 4x
   # its idle time (the map took 225 s there against 52 s idle). The other two at load average 2-4.
   "docs.run.sweeps|297|1200"
@@ -133,7 +133,6 @@ set(EMUSIM_TIME_LIMITS
   "python.sweeps|6.4|30"
   "python.errors|2.7|30"
   "python.interrupts|48|200"
-  "python.docs|14.4|60"
   "python.notebook|22.4|90"
 )
 

@@ -85,7 +85,7 @@ emusim_doc_block(break_points PAGES docs/break-points.md docs/guide.md LABELS lo
 emusim_doc_block(spartan_results PAGES docs/spartan-results.md LABELS long REUSES break_points
   NEEDS emusim_sweep spartan_payload)
 # The README's Python calls and the Python page's examples, run with the build tree's package.
-emusim_doc_block(python PAGES README.md NEEDS emusim_python)
+emusim_doc_block(python PAGES README.md docs/python.md NEEDS emusim_python)
 add_test(NAME docs.commands_run_by_tests
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.py ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR} "${docs_not_built}")

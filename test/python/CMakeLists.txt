@@ -37,7 +37,6 @@ emusim_python_test(inverse_dynamics test_inverse_dynamics.py)
 emusim_python_test(sweeps test_sweeps.py)
 emusim_python_test(errors test_errors.py)
 emusim_python_test(interrupts test_interrupts.py)
-emusim_python_test(docs test_docs.py)
 
 # The notebook docs/python-tour.ipynb, executed by EMUSIM_PYTHON's own kernel: the kernelspec is
 # written here and JUPYTER_PATH points at it (the first python3 on PATH may lack numpy).
