@@ -94,21 +94,31 @@ plt.show()"""),
 ## 3. The payload's mass in a loop
 
 Any task-file row can be overridden by a keyword (`payload_mass=...`); the file itself is not
-changed. Three masses, rigid suited."""),
+changed. Three masses, rigid body, unsuited and suited."""),
     ("code", """\
 masses_kg = [300.0, 1200.0, 3000.0]
-work_J = []
+conditions = ["rigid_unsuited", "rigid_suited"]
+work_J = {c: [] for c in conditions}
 for mass in masses_kg:
-    r = emusim.run_task("spartan_payload", conditions=["rigid_suited"], payload_mass=mass)["rigid_suited"]
-    work_J.append(r.total_work_J)
-    print(f"payload {mass:6.0f} kg: joint work {r.total_work_J:6.2f} J, suit {r.energy['suit_work_J']:6.2f} J")
+    runs = emusim.run_task("spartan_payload", conditions=conditions, payload_mass=mass)
+    for c in conditions:
+        work_J[c].append(runs[c].total_work_J)
+    print(f"payload {mass:6.0f} kg: joint work unsuited {work_J['rigid_unsuited'][-1]:6.2f} J, "
+          f"suited {work_J['rigid_suited'][-1]:6.2f} J (suit {runs['rigid_suited'].energy['suit_work_J']:5.2f} J)")
 
 fig, ax = plt.subplots(figsize=(6, 4))
-ax.plot(masses_kg, work_J, "o-")
+for c in conditions:
+    ax.plot(masses_kg, work_J[c], "o-", label=c)
 ax.set_xlabel("payload mass (kg)")
 ax.set_ylabel("joint work, all coordinates (J)")
-ax.set_title("Spartan payload, rigid suited")
+ax.set_title("Spartan payload: joint work against the payload's mass")
+ax.legend()
 plt.show()"""),
+    ("markdown", """\
+Unsuited, the work grows with the mass: it is the work of accelerating and braking the payload.
+Suited, the suit's hysteresis (about 30 J, the same at every mass) dominates, and the payload's
+share nearly vanishes in the sum: between rest and rest the payload's inertia does no net work,
+and where the arms push against the suit's resistance the payload's load partly offsets it."""),
     ("markdown", """\
 ## 4. A small sweep
 
