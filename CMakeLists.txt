@@ -46,6 +46,10 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/studies/spartan/CMakeLists.txt)
   add_subdirectory(studies/spartan)
 endif()
+# The 3D replay of a result (issue 24): glTF export.
+if(EXISTS ${PROJECT_SOURCE_DIR}/replay/CMakeLists.txt)
+  add_subdirectory(replay)
+endif()
 
 # Umbrella target: emusim::emusim links every library of the suite.
 add_library(emusim INTERFACE)

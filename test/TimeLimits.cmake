@@ -23,6 +23,7 @@ set(EMUSIM_TIME_LIMITS
   "tasks_tests|18.6|90"
   "sweep_tests|4.5|30"
   "spartan_tests|21.9|90"
+  "replay_tests|0.1|30"
   "sweep_slurm_script_tests|0.1|30"
   "hardening_tests|0.4|30"
   "input_messages_tests|0.1|30"
@@ -106,6 +107,12 @@ set(EMUSIM_TIME_LIMITS
   "tools.elbow_hysteresis_test_command_line|0.8|30"
   "tools.mistyped_shipped_name_lists_the_shipped_names|1.5|30"
   "tools.emusim_sweep_target_is_the_program|0.1|30"
+  # replay (test/replay: a tool's --replay-page on a short real run, the glTF-Validator on its files;
+  # measured with the validator installed, the first run's `npm ci` adds about 3 s)
+  "replay.handwheel_glb_is_valid_and_where_the_run_was|2.9|30"
+  "replay.spartan_payload_glb_is_valid_and_where_the_run_was|3.3|30"
+  "replay.hubble_module_extraction_glb_is_valid_and_where_the_run_was|2.9|30"
+  "replay.inverse_dynamics_glb_is_valid_and_where_the_run_was|1.4|30"
   # docs (test/docs: links, the README's length, the command blocks run as written)
   "docs.links_hold|0.5|30"
   "docs.link_checker_fails_on_a_broken_link|0.5|30"

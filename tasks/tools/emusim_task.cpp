@@ -14,6 +14,8 @@
 #include "emusim/foundation/ShippedFiles.h"
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
+#include "emusim/replay/TaskReplay.h"
+#include "emusim/replay/WriteReplay.h"
 #include "emusim/tasks/EnergyBalance.h"
 #include "emusim/tasks/ResultValidity.h"
 #include "emusim/tasks/TaskWork.h"
@@ -55,6 +57,7 @@ struct Arguments {
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   double interval_s = 0.01;
   bool replay = false;
+  bool replayPage = false;
   bool figures = true;
   bool thesisStart = false;
   bool listTypes = false;
@@ -86,6 +89,9 @@ Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
   emusim::addNumber(*app, "--jobs", a.jobs, emusim::integerIn(1, 64), "N", "threads", "all cores");
   emusim::addNumber(*app, "--interval", a.interval_s, emusim::numberIn(0, 0.01, true), "S", "recording interval, s");
   app->add_flag("--replay", a.replay, "also run the ID -> FD round trip of every condition (checks.csv)");
+  app->add_flag("--replay-page", a.replayPage,
+                "also write DIR/<condition>/replay.glb, the condition's 3D replay (glTF 2.0: the astronaut, the EMU when "
+                "suited, the task's bodies and the foot restraint, animated at the recorded frames) (default off)");
   app->add_flag("--thesis-start", a.thesisStart,
                 "start in the task's initial posture as it is (the thesis's procedure), not in static equilibrium "
                 "(the default): the body then relaxes under its passive joints");
@@ -241,6 +247,9 @@ int run(int argc, char** argv) {
   for (const emusim::TaskRun& r : runs) {
     fs::create_directory(out.path(r.result.condition));
     emusim::writeConditionFiles(r.result, out.path(r.result.condition));
+    if (a.replayPage)
+      emusim::writeReplay(out.path(r.result.condition),
+                          emusim::taskReplayScene(r.result, def.file, def.astronautDir));
   }
   emusim::writeFileAtomically(out.path("summary.csv"), summary);
   emusim::writeFileAtomically(out.path("checks.csv"), checks);
@@ -251,6 +260,9 @@ int run(int argc, char** argv) {
   for (const char* f : {"summary.csv", "checks.csv"}) std::cout << "wrote: " << (out.target() / f).string() << "\n";
   for (const emusim::TaskRun& r : runs) std::cout << "wrote: " << (out.target() / r.result.condition).string() << "/\n";
   if (a.figures) std::cout << "wrote: " << (out.target() / "figures").string() << "/\n";
+  if (a.replayPage)
+    for (const emusim::TaskRun& r : runs)
+      std::cout << "wrote: " << (out.target() / r.result.condition / "replay.glb").string() << "\n";
   return 0;
 }
 

@@ -15,6 +15,8 @@
 #include "emusim/foundation/Units.h"
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/KinematicsTable.h"
+#include "emusim/replay/MotionReplay.h"
+#include "emusim/replay/WriteReplay.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/JointWork.h"
 #include "emusim/tasks/MotionSuitCost.h"
@@ -53,6 +55,7 @@ const char* kSignature = "emusim inverse_dynamics";
 
 struct Arguments {
   std::string urdf, kinematics, output, loopClosures, suitMass, suitJoints, summary;
+  std::string replay;  // the .glb of --replay-page; empty: none
   std::string feet = "both";
   bool suit = false, passive = false;
   SimTK::Vec3 gravity{0, 0, 0};
@@ -103,6 +106,10 @@ Arguments parseArguments(int argc, char** argv, std::optional<int>& exitNow) {
                 "left for the muscles");
   app->add_option("--gravity", a.gravityText, "uniform gravity in the foot-restraint frame, m/s^2, three finite numbers (0,0,0: orbit)")
       ->type_name("GX,GY,GZ")->capture_default_str();
+  bool replayPage = false;
+  app->add_flag("--replay-page", replayPage,
+                "also write OUTPUT with .sto -> _replay.glb, the motion's 3D replay (glTF 2.0: the segments, the EMU "
+                "with --suit and the foot restraint, animated at the motion's frames) (default off)");
   emusim::addNumber(*app, "--range-allowance", a.rangeAllowance_deg, emusim::numberIn(0, 90), "DEG",
                     "how far a coordinate may go past its URDF range before the motion is refused, deg (5: the passive "
                     "stop's allowance)");
@@ -117,11 +124,10 @@ Arguments parseArguments(int argc, char** argv, std::optional<int>& exitNow) {
   if (a.feet != "both" && a.feet != "right") throw UsageError{"--feet expects both or right, got '" + a.feet + "'"};
   if (a.feet == "right" && !a.loopClosures.empty()) throw UsageError{"--loop-closures needs --feet both"};
   if (!a.summary.empty() && !a.suit) throw UsageError{"--summary needs --suit (it compares suited and unsuited)"};
-  if (a.suit && a.summary.empty()) {
-    const std::string stem = a.output.size() > 4 && a.output.compare(a.output.size() - 4, 4, ".sto") == 0
-                                 ? a.output.substr(0, a.output.size() - 4) : a.output;
-    a.summary = stem + "_suit_cost.csv";
-  }
+  const std::string stem = a.output.size() > 4 && a.output.compare(a.output.size() - 4, 4, ".sto") == 0
+                               ? a.output.substr(0, a.output.size() - 4) : a.output;
+  if (a.suit && a.summary.empty()) a.summary = stem + "_suit_cost.csv";
+  if (replayPage) a.replay = stem + "_replay.glb";
   // "r.sto" and "./r.sto" are one file, which may not exist yet.
   const auto same = [](const std::string& x, const std::string& y) {
     return std::filesystem::weakly_canonical(std::filesystem::absolute(x)) == std::filesystem::weakly_canonical(std::filesystem::absolute(y));
@@ -188,6 +194,8 @@ int run(int argc, char** argv) {
       {"--loop-closures", a.loopClosures}, {"--suit-mass", a.suitMass}, {"--suit-joints", a.suitJoints}};
   emusim::requireReplaceableFile("--output", a.output, kSignature, inputs);
   if (a.suit) emusim::requireReplaceableFile("--summary", a.summary, kSignature, inputs);
+  // The .glb's first bytes are its JSON, whose asset.generator carries the signature.
+  if (!a.replay.empty()) emusim::requireReplaceableFile("--replay-page", a.replay, kSignature, inputs);
   const emusim::KinematicsTable table = emusim::KinematicsTable::readFile(a.kinematics);
   if (table.frameCount() > a.maxFrames)
     throw emusim::Error(a.kinematics + ": " + std::to_string(table.frameCount()) + " frames, more than --max-frames " +
@@ -204,12 +212,23 @@ int run(int argc, char** argv) {
   options.rangeAllowance_deg = a.rangeAllowance_deg;
   const emusim::MotionSuitCost cost = emusim::costMotion(options, table, progressPrinter());
   const std::string summary = a.suit ? emusim::suitCostCsv(cost.rows) : "";
+  std::optional<emusim::ReplayScene> replay;  // built before anything is written: its errors leave no file
+  if (!a.replay.empty()) {
+    replay = emusim::motionReplayScene(cost, options, std::filesystem::path(a.kinematics).filename().string());
+    replay->generator = std::string(kSignature) + " (emusim replay)";
+  }
   // Both files or neither: the summary first, removed again if the table cannot be written.
   if (a.suit) emusim::writeFileAtomically(a.summary, summary);
   try {
     momentTable(a, *cost.model, cost.trajectory, cost.result).writeFile(a.output);
+    if (replay) {
+      const std::filesystem::path glb(a.replay);
+      const std::string folder = glb.has_parent_path() ? glb.parent_path().string() : ".";
+      emusim::writeReplay(folder, *replay, glb.stem().string());
+    }
   } catch (...) {
     if (a.suit) std::remove(a.summary.c_str());
+    if (replay) std::remove(a.output.c_str());
     throw;
   }
   // The summary for people (ConsoleTable's rounding); the files hold the full-precision numbers.
@@ -217,6 +236,7 @@ int run(int argc, char** argv) {
     std::cout << emusim::suitCostTable(a.summary).text() << "\n  (coordinates with at least 1 % of the suited work, and the "
               << "total; every coordinate in the file)\n\nwrote: " << a.summary << "\n";
   std::cout << "wrote: " << a.output << "\n";
+  if (replay) std::cout << "wrote: " << a.replay << "\n";
   return 0;
 }
 
