@@ -3,5 +3,5 @@ emusim_add_tool(elbow_hysteresis_test SOURCES elbow_hysteresis_test.cpp DEPENDS 
 
 if(TARGET emusim::spartan)
   find_package(Threads REQUIRED)
-  emusim_add_tool(spartan_payload SOURCES spartan_payload.cpp DEPENDS emusim::spartan Threads::Threads)
+  emusim_add_tool(spartan_payload SOURCES spartan_payload.cpp DEPENDS emusim::spartan emusim::replay Threads::Threads)
 endif()

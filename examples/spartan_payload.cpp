@@ -13,6 +13,8 @@
 #include "emusim/foundation/Progress.h"
 #include "emusim/foundation/PythonScripts.h"
 #include "emusim/foundation/Units.h"
+#include "emusim/replay/TaskReplay.h"
+#include "emusim/replay/WriteReplay.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/TaskBatch.h"
 #include "emusim/spartan/SensitivityStudy.h"
@@ -128,7 +130,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> conditions = emusim::studyConditions();
   double interval = 0.01, hold = 0.0;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool replay = false, figures = true, sensitivity = false, thesisStart = false, splitNet = false;
+  bool replay = false, figures = true, sensitivity = false, thesisStart = false, splitNet = false, replayPage = false;
   std::string strength, passiveJoints, breakPointDir;
   std::string conditionList, splitRule = "active";
   auto app = emusim::makeCommandLine("spartan_payload", kWhat, kNotes);
@@ -143,6 +145,9 @@ int run(int argc, char** argv) {
   app->add_flag("--replay", replay,
                 "also run the forward-dynamics round trip of the inverse-dynamics torques (replay_max_angle_error_deg in "
                 "checks.csv; -1 when not run)");
+  app->add_flag("--replay-page", replayPage,
+                "also write replay.glb in every condition's folder (both starts): its 3D replay (glTF 2.0: the astronaut, "
+                "the EMU when suited, the payload and the foot restraint, animated at the recorded frames) (default off)");
   app->add_flag("--thesis-start", thesisStart,
                 "make the thesis's start (its posture as it is: the body relaxes) the main one, whose condition folders, "
                 "figures and tables lead (default: the static equilibrium)");
@@ -286,6 +291,12 @@ int run(int argc, char** argv) {
     }
     for (std::future<void>& w : writers) w.get();  // rethrows a writer's error
   }
+  // The replays one after another: each builds the astronaut model (urdfdom's console handler is
+  // global, so models are not built concurrently).
+  if (replayPage)
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      emusim::writeReplay(tmp.string() + "/" + (k < conditions.size() ? "" : otherStart + "_start/") + conditions[k % conditions.size()],
+                          emusim::taskReplayScene(runs[k].result, taskFile));
   std::ostringstream setup;
   setup << "Task (" << taskFile << "): " << base.payload.path.description() << "; payload " << base.payload.mass_kg << " kg, uniform box "
         << base.payload.size_m[0] << " x " << base.payload.size_m[1] << " x " << base.payload.size_m[2]
@@ -364,6 +375,8 @@ int run(int argc, char** argv) {
   if (sens)
     for (const char* f : {"sensitivity.csv", "sensitivity_findings.csv"}) std::cout << "wrote: " << (target / f).string() << "\n";
   if (figures) std::cout << "wrote: " << (target / "figures").string() << "/\n";
+  if (replayPage)
+    for (const std::string& c : conditions) std::cout << "wrote: " << (target / c / "replay.glb").string() << "\n";
   return 0;
 }
 

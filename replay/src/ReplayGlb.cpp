@@ -4,6 +4,7 @@
 #include "emusim/replay/JsonText.h"
 
 #include <map>
+#include <set>
 
 namespace emusim {
 
@@ -33,7 +34,11 @@ std::vector<std::uint8_t> replayGlb(const ReplayScene& scene) {
   scene.check();
   GltfDocument doc;
   std::map<std::string, int> material;
-  for (const GltfMaterial& m : scene.materials) material[m.name] = doc.addMaterial(m);
+  std::set<std::string> used;  // only these are written (an unused material is a validator notice)
+  for (const ReplayNode& n : scene.nodes)
+    for (const ReplayPart& p : n.parts) used.insert(p.material);
+  for (const GltfMaterial& m : scene.materials)
+    if (used.count(m.name)) material[m.name] = doc.addMaterial(m);
   std::vector<double> t;
   for (double x : scene.time_s) t.push_back(x - scene.time_s.front());
   bool animated = false;
