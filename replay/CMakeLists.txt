@@ -6,6 +6,7 @@ emusim_add_library(replay
     src/AstronautNodes.cpp
     src/GlbContainer.cpp
     src/GltfDocument.cpp
+    src/JointNodes.cpp
     src/JsonText.cpp
     src/MeshShapes.cpp
     src/MotionReplay.cpp

@@ -177,6 +177,7 @@ std::string GltfDocument::json() const {
     if (!(qn > 0)) throw Error("glTF node '" + n.name + "': the rotation is not a quaternion");
     const float r[4] = {float(q[0] / qn), float(q[1] / qn), float(q[2] / qn), float(q[3] / qn)};
     m.push_back(jsonMember("rotation", numbers(r, 4)));
+    if (!n.extras.empty()) m.push_back(jsonMember("extras", n.extras));
     nodes.push_back(jsonObject(m));
     if (!isChild[i]) roots.push_back(std::to_string(i));
   }

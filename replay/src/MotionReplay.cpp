@@ -1,6 +1,7 @@
 #include "emusim/replay/MotionReplay.h"
 
 #include "emusim/replay/AstronautNodes.h"
+#include "emusim/replay/JointNodes.h"
 
 namespace emusim {
 
@@ -28,6 +29,14 @@ ReplayScene motionReplayScene(const MotionSuitCost& cost, const MotionModelOptio
   scene.time_s = t.time_s;
   scene.materials = replayMaterials();
   scene.nodes = astronautNodes(model, motion, suit.get());
+  std::vector<JointTorqueSeries> joints;  // with --suit: each suit joint's torque along the motion
+  for (std::size_t j = 0; j < cost.result.suit.size(); ++j) {
+    const SuitJointSeries& s = cost.result.suit[j];
+    JointTorqueSeries series{model.getCoordinates()[cost.result.suitCoordinate[j]].name, {}};
+    for (std::size_t f = 0; f < s.hysteresis_Nm.size(); ++f) series.torque_Nm.push_back(s.hysteresis_Nm[f] + s.damping_Nm[f]);
+    joints.push_back(std::move(series));
+  }
+  for (ReplayNode& n : jointNodes(model, scene.nodes, joints, scene.materials)) scene.nodes.push_back(std::move(n));
   scene.nodes.push_back(footRestraintNode(model));
   scene.check();
   return scene;

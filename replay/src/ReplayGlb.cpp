@@ -47,6 +47,7 @@ std::vector<std::uint8_t> replayGlb(const ReplayScene& scene) {
   for (const ReplayNode& n : scene.nodes) {
     GltfNode node;
     node.name = n.name;
+    node.extras = n.extras;
     node.translation_m = translation(n.X_GN.front());
     node.rotation_xyzw = rotation(n.X_GN.front());
     for (const ReplayPart& p : n.parts) {

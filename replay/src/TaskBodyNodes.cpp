@@ -51,16 +51,23 @@ std::vector<ReplayNode> boxBody(const TaskFile& f, const TaskResult& r, const st
   nodes.push_back(following("module", r, "module_cm"));
   for (SimTK::Transform& X : nodes.back().X_GN) X.updR() = R_GM;
   nodes.back().parts.push_back(part("module:box", boxMesh(size), "module"));
-  // The rail: one box length beyond the module's start and end positions, under the module
-  // (its frame's -y side), 4 cm square.
+  // The rail: one box length beyond the module's start and end positions, 4 cm square, just
+  // under the module: along Ground's -y made normal to the rail (the module's own -y for a
+  // vertical rail), as far as the box reaches that way.
   const SimTK::Vec3 c0 = recordedPoint(r, "module_cm", 0), c1 = recordedPoint(r, "module_cm", r.time_s.size() - 1);
   const double reach = *std::max_element(size.begin(), size.end());
   const SimTK::Vec3 a = c0 + reach * rail, b = c1 - reach * rail;
   const double length = std::max(0.05, (b - a).norm());
+  const SimTK::Vec3 g(0, -1, 0);
+  SimTK::Vec3 down = g - (~g * rail) * rail;
+  down = down.norm() > 1e-6 ? down / down.norm() : R_GM * SimTK::Vec3(0, -1, 0);
+  double depth = 0;  // the box's half extent along `down`
+  for (int k = 0; k < 3; ++k) depth += std::abs(~down * (R_GM * SimTK::Vec3(k == 0, k == 1, k == 2))) * size[k] / 2;
   ReplayNode railNode;
   railNode.name = "rail";
   railNode.parts.push_back(part("rail:bar", boxMesh({length, 0.04, 0.04}), "rail"));
-  railNode.X_GN = {SimTK::Transform(R_GM, (a + b) / 2 + R_GM * SimTK::Vec3(0, -size[1] / 2 - 0.02, 0))};
+  railNode.X_GN = {SimTK::Transform((a + b) / 2 + (depth + 0.02) * down)};
+  railNode.X_GN.front().updR() = R_GM;
   nodes.push_back(std::move(railNode));
   return nodes;
 }

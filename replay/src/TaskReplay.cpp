@@ -2,6 +2,7 @@
 
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/replay/AstronautNodes.h"
+#include "emusim/replay/JointNodes.h"
 #include "emusim/replay/TaskBodyNodes.h"
 #include "emusim/tasks/TaskCondition.h"
 #include "emusim/tasks/TaskDefinition.h"
@@ -27,6 +28,14 @@ ReplayScene taskReplayScene(const TaskResult& result, const std::string& taskFil
   scene.time_s = result.time_s;
   scene.materials = replayMaterials();
   scene.nodes = astronautNodes(*model, {result.coordinates, result.q_rad}, suit.get());
+  std::vector<JointTorqueSeries> joints;  // suited runs record their suit joints' torques
+  for (std::size_t j = 0; j < result.suitJointCoordinates.size(); ++j) {
+    JointTorqueSeries s{result.suitJointCoordinates[j], {}};
+    for (std::size_t f = 0; f < result.time_s.size(); ++f)
+      s.torque_Nm.push_back(result.suitHysteresisTorque_Nm.at(f).at(j) + result.suitDampingTorque_Nm.at(f).at(j));
+    joints.push_back(std::move(s));
+  }
+  for (ReplayNode& n : jointNodes(*model, scene.nodes, joints, scene.materials)) scene.nodes.push_back(std::move(n));
   scene.nodes.push_back(footRestraintNode(*model));
   for (ReplayNode& n : taskBodyNodes(checkedTaskFile(taskFile), result)) scene.nodes.push_back(std::move(n));
   scene.check();

@@ -142,6 +142,15 @@ def main():
         print(f"  {side}_forearm against {side}_upper_arm: the recorded elbow angle within {worst:.2e} rad")
         if worst > 1e-4:
             fail(f"{side} elbow: the nodes' relative rotation differs from the recorded angle by {worst} rad")
+    joints = [n for n in doc["nodes"] if n["name"].startswith("joint:") and n["name"].count(":") == 1]  # not their meshes
+    if bool(joints) != (a.suited == "yes"):
+        fail(f"{len(joints)} joint nodes on a{'' if a.suited == 'yes' else 'n un'}suited replay")
+    if "joint:r_elbow_flexion" in track:  # at the elbow, the forearm's origin
+        worst = max(dist(p, q) for p, q in zip(track["joint:r_elbow_flexion"]["translation"], track["r_forearm"]["translation"]))
+        peaks = ", ".join(f"{n['name'][6:]} {n['extras']['peak_abs_torque_Nm']:.3g}" for n in joints)
+        print(f"  {len(joints)} suit joints, peak |torque| (N m): {peaks}; the elbow's at the forearm's origin within {worst:.1e} m")
+        if worst > 1e-6 or any(len(n["extras"]["torque_Nm"]) != len(mot) for n in joints):
+            fail("joint:r_elbow_flexion is not at the forearm's origin, or a joint's torques are not one per frame")
     ua, fa = track["r_upper_arm"]["translation"][0], track["r_forearm"]["translation"][0]
     print(f"  upper arm length (shoulder to elbow node): {dist(ua, fa):.4f} m")
 
@@ -173,6 +182,12 @@ def main():
                       f"{dist(moved, [along * d / n for d in direction]):.2e} m across")
                 if abs(along - distance) > 1e-5 or dist(moved, [along * d / n for d in direction]) > 1e-5:
                     fail(f"{kind}: moved {moved}, expected {distance} m along {direction}")
+                if kind == "module":  # the rail under the module (static: the node's own translation)
+                    rail = doc["nodes"][names["rail"]]["translation"]
+                    below = tr[0][1] - rail[1]
+                    print(f"  rail {below:.3f} m below the module's centre (the box: {min(size) / 2:.2f} to {max(size) / 2:.2f} m half size)")
+                    if not min(size) / 2 < below < max(size) / 2 + 0.1:
+                        fail(f"the rail is {below} m below the module's centre")
                 worst = max(abs(box_distance(point(h, f), tr[f], rot[f], size)) for h in hands for f in range(len(data)))
                 print(f"  hand-to-{kind} distance (each hand's centre of mass to the box's surface): at most {worst:.2e} m")
                 if worst > 1e-4:

@@ -7,6 +7,7 @@
 #include "emusim/replay/AstronautNodes.h"
 #include "emusim/replay/GlbContainer.h"
 #include "emusim/replay/GltfDocument.h"
+#include "emusim/replay/JointNodes.h"
 #include "emusim/replay/MeshShapes.h"
 #include "emusim/replay/ReplayGlb.h"
 #include "emusim/replay/SegmentShape.h"
@@ -340,4 +341,32 @@ TEST_CASE("replay glb of a task result: nodes, the suit only when suited, an ani
     }
     CHECK(reached == j["nodes"].a.size());
   }
+}
+
+TEST_CASE("joint nodes: at the joint's centre, coloured by the peak suit torque, the torque per frame in extras") {
+  const auto model = kinematicAstronaut();
+  const RecordedCoordinates motion = oneJointTurned(*model, "r_shoulder_flexion", 0.4);
+  const std::vector<ReplayNode> segments = astronautNodes(*model, motion, nullptr);
+  std::vector<GltfMaterial> materials;
+  const std::vector<ReplayNode> joints =
+      jointNodes(*model, segments, {{"r_elbow_flexion", {1.0, -2.0}}, {"r_shoulder_flexion", {4.0, 0.5}}}, materials);
+  REQUIRE(joints.size() == 2);
+  CHECK(joints[0].name == "joint:r_elbow_flexion");
+  const ReplayNode* forearm = nullptr;
+  for (const ReplayNode& n : segments)
+    if (n.name == "r_forearm") forearm = &n;
+  REQUIRE(forearm);
+  for (std::size_t f = 0; f < 2; ++f) CHECK((joints[0].X_GN[f].p() - forearm->X_GN[f].p()).norm() == 0);
+  // The shoulder turned the arm: the elbow moved with it.
+  CHECK((joints[0].X_GN[1].p() - joints[0].X_GN[0].p()).norm() == Approx(2 * 0.3 * std::sin(0.2)).epsilon(1e-12));
+  REQUIRE(materials.size() == 2);
+  CHECK(materials[0].baseColor_rgba[0] == Approx(0.5));  // peak 2 of the largest peak 4
+  CHECK(materials[0].baseColor_rgba[2] == Approx(0.5));
+  CHECK(materials[1].baseColor_rgba[0] == Approx(1.0));
+  const minijson::Value e = minijson::parse(joints[0].extras);
+  CHECK(e["coordinate"].s == "r_elbow_flexion");
+  REQUIRE(e["torque_Nm"].a.size() == 2);
+  CHECK(e["torque_Nm"][1].n == -2.0);
+  CHECK(e["peak_abs_torque_Nm"].n == 2.0);
+  CHECK_THROWS_WITH(jointNodes(*model, segments, {{"r_elbow_flexion", {1.0}}}, materials), Catch::Contains("1 torques for 2 frames"));
 }

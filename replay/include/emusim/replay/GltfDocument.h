@@ -29,6 +29,7 @@ struct GltfNode {
   std::vector<int> children;
   std::array<double, 3> translation_m{{0, 0, 0}};
   std::array<double, 4> rotation_xyzw{{0, 0, 0, 1}};
+  std::string extras;  // a JSON object, or empty
 };
 
 class GltfDocument {

@@ -24,6 +24,7 @@ struct ReplayNode {
   std::string name;                    // e.g. "r_forearm", "suit:trunk", "payload"
   std::vector<ReplayPart> parts;
   std::vector<SimTK::Transform> X_GN;  // one pose: static; else one per frame of the scene
+  std::string extras;                  // the glTF node's extras (a JSON object), or empty
   bool animated() const { return X_GN.size() > 1; }
 };
 
