@@ -23,7 +23,7 @@ set(EMUSIM_TIME_LIMITS
   "tasks_tests|18.6|90"
   "sweep_tests|4.5|30"
   "spartan_tests|21.9|90"
-  "replay_tests|0.1|30"
+  "replay_tests|0.2|30"
   "sweep_slurm_script_tests|0.1|30"
   "hardening_tests|0.4|30"
   "input_messages_tests|0.1|30"
@@ -108,12 +108,13 @@ set(EMUSIM_TIME_LIMITS
   "tools.mistyped_shipped_name_lists_the_shipped_names|1.5|30"
   "tools.emusim_sweep_target_is_the_program|0.1|30"
   # replay (test/replay: a tool's --replay-page on a short real run, the glTF-Validator on its files;
-  # measured at ctest -j2 with the validator installed; the first run's `npm ci` adds about 3 s)
-  "replay.handwheel_glb_is_valid_and_where_the_run_was|4.7|30"
-  "replay.spartan_payload_glb_is_valid_and_where_the_run_was|6.9|30"
-  "replay.hubble_module_extraction_glb_is_valid_and_where_the_run_was|6.0|30"
-  "replay.inverse_dynamics_glb_is_valid_and_where_the_run_was|3.3|30"
-  "replay.spartan_study_glb_is_valid_and_where_the_run_was|7.8|32"
+  # measured in the quick suite at ctest -j2, load average 6-8, with the validator installed; the
+  # first run's `npm ci` adds about 3 s)
+  "replay.handwheel_glb_is_valid_and_where_the_run_was|4.8|30"
+  "replay.spartan_payload_glb_is_valid_and_where_the_run_was|7.0|30"
+  "replay.hubble_module_extraction_glb_is_valid_and_where_the_run_was|6.2|30"
+  "replay.inverse_dynamics_glb_is_valid_and_where_the_run_was|4.1|30"
+  "replay.spartan_study_glb_is_valid_and_where_the_run_was|11.6|48"
   # docs (test/docs: links, the README's length, the command blocks run as written)
   "docs.links_hold|0.5|30"
   "docs.link_checker_fails_on_a_broken_link|0.5|30"
