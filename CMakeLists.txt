@@ -47,6 +47,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/studies/spartan/CMakeLists.txt)
   add_subdirectory(studies/spartan)
 endif()
 
+# The replay page's web part (issue 24: the three.js bundle, built when npm is found); once the
+# library replay/ exists, its CMakeLists adds replay/web itself.
+if(EXISTS ${PROJECT_SOURCE_DIR}/replay/web/CMakeLists.txt AND NOT EXISTS ${PROJECT_SOURCE_DIR}/replay/CMakeLists.txt)
+  add_subdirectory(replay/web)
+endif()
+
 # Umbrella target: emusim::emusim links every library of the suite.
 add_library(emusim INTERFACE)
 add_library(emusim::emusim ALIAS emusim)

@@ -47,6 +47,10 @@ endif()
 if(TARGET emusim_sweep)
   add_subdirectory(slurm)
 endif()
+# The replay page (issue 24): its writer, and the page and video in headless chromium.
+if(COMMAND emusim_replay_page_sources)
+  add_subdirectory(replay)
+endif()
 # Every program's command line (CommandLine.h): --help, --version, the number rules.
 add_subdirectory(tools)
 add_subdirectory(hardening)

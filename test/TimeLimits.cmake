@@ -26,6 +26,7 @@ set(EMUSIM_TIME_LIMITS
   "sweep_slurm_script_tests|0.1|30"
   "hardening_tests|0.4|30"
   "input_messages_tests|0.1|30"
+  "replay_page_tests|0.1|30"
   # foundation
   "foundation.simbody_code_built_as_Release_runs|0.1|30"
   "foundation.simbody_code_built_as_Debug_runs|0.1|30"
@@ -121,6 +122,9 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.sweeps|297|1200"
   "docs.run.break_points|101|420"
   "docs.run.spartan_results|57|240"
+  # replay (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
+  "replay.page_in_headless_chromium|14|60"
+  "replay.video_mp4|17|70"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.
