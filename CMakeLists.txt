@@ -47,12 +47,6 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/studies/spartan/CMakeLists.txt)
   add_subdirectory(studies/spartan)
 endif()
 
-# The replay page's web part (issue 24: the three.js bundle, built when npm is found); once the
-# library replay/ exists, its CMakeLists adds replay/web itself.
-if(EXISTS ${PROJECT_SOURCE_DIR}/replay/web/CMakeLists.txt AND NOT EXISTS ${PROJECT_SOURCE_DIR}/replay/CMakeLists.txt)
-  add_subdirectory(replay/web)
-endif()
-
 # Umbrella target: emusim::emusim links every library of the suite.
 add_library(emusim INTERFACE)
 add_library(emusim::emusim ALIAS emusim)
@@ -82,6 +76,15 @@ if(EMUSIM_BUILD_PYTHON AND NOT EMUSIM_FUZZ)
     message(STATUS "emusim Python package: built for ${EMUSIM_PYTHON} (pybind11 ${pybind11_VERSION})")
   else()
     message(STATUS "emusim Python package: not built (pybind11 not found: apt-get install pybind11-dev python3-dev)")
+  endif()
+endif()
+
+# The replay page (issue 24): replay/web builds the three.js bundle when npm is found, and the page
+# writer (replay/src/ReplayPage.cpp) is compiled into the replay library, made above.
+if(EXISTS ${PROJECT_SOURCE_DIR}/replay/web/CMakeLists.txt)
+  add_subdirectory(replay/web)
+  if(TARGET emusim_replay)
+    emusim_replay_page_sources(emusim_replay)
   endif()
 endif()
 

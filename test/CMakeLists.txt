@@ -49,7 +49,7 @@ if(TARGET emusim_sweep)
 endif()
 # The replay page (issue 24): its writer, and the page and video in headless chromium.
 if(COMMAND emusim_replay_page_sources)
-  add_subdirectory(replay)
+  add_subdirectory(replay_page)
 endif()
 # Every program's command line (CommandLine.h): --help, --version, the number rules.
 add_subdirectory(tools)

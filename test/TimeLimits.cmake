@@ -41,6 +41,9 @@ set(EMUSIM_TIME_LIMITS
   # suitmodel
   "suitmodel.hysteresis_trace_cli|0.8|30"
   "suitmodel.identify_suit_joint_cli|5.3|30"
+  # replay page (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
+  "replay.page_in_headless_chromium|14|60"
+  "replay.video_mp4|17|70"
   # humanmodel
   "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees|0.1|30"
   "humanmodel: inverse_dynamics tool runs the suited astronaut|0.1|30"
@@ -122,9 +125,6 @@ set(EMUSIM_TIME_LIMITS
   "docs.run.sweeps|297|1200"
   "docs.run.break_points|101|420"
   "docs.run.spartan_results|57|240"
-  # replay (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
-  "replay.page_in_headless_chromium|14|60"
-  "replay.video_mp4|17|70"
 )
 
 # The scaled limit of test (or Catch2 executable) `name` in `out`; a configure error if it has none.

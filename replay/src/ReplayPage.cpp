@@ -8,12 +8,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
+#include <utility>
 
 namespace emusim::replay {
 namespace {
@@ -172,6 +174,26 @@ ReplayPage::ReplayPage() : ReplayPage([] {
                 "or set EMUSIM_REPLAY_WEB_DIR to the folder holding them");
   return dir;
 }()) {}
+
+ReplayCurves ReplayPage::curvesWithMostWork(const std::vector<double>& time_s,
+                                            const std::vector<ReplayJointCurve>& joints, std::size_t maxJoints) {
+  std::vector<std::pair<double, std::size_t>> peaks;  // (peak |work|, index)
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const ReplayJointCurve& joint = joints[j];
+    if (joint.torque_Nm.size() != time_s.size() || joint.work_J.size() != time_s.size())
+      throw Error("replay page: joint '" + printable(joint.name) + "' has " + std::to_string(joint.torque_Nm.size()) +
+                  " torque and " + std::to_string(joint.work_J.size()) + " work values for " +
+                  std::to_string(time_s.size()) + " times");
+    double peak = 0;
+    for (const double w : joint.work_J) peak = std::max(peak, std::fabs(w));
+    if (peak > 0) peaks.emplace_back(peak, j);
+  }
+  std::stable_sort(peaks.begin(), peaks.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  ReplayCurves out;
+  out.time_s = time_s;
+  for (std::size_t k = 0; k < peaks.size() && k < maxJoints; ++k) out.joints.push_back(joints[peaks[k].second]);
+  return out;
+}
 
 std::string ReplayPage::curvesJson(const ReplayCurves& curves) {
   checkCurves(curves);

@@ -4,8 +4,9 @@
 # (three, esbuild, and playwright-core, which drives Debian's chromium for the video and the browser
 # test) into build/replay/node_modules at build time; viewing a page needs no network.
 #
-# Added by replay/CMakeLists.txt (add_subdirectory(web), before the library is made), which then calls
-# emusim_replay_page_sources(<its library target>) to compile src/ReplayPage.cpp into it.
+# Added by the top CMakeLists after the library replay/ (emusim_replay), into which it then compiles the
+# page writer with emusim_replay_page_sources(emusim_replay); test/replay_page builds the writer on its
+# own where that library is not there.
 option(EMUSIM_BUILD_REPLAY_PAGE "Build the replay page (replay.html) and the --video renderer when npm is found" ON)
 
 set(EMUSIM_REPLAY_WEB_BUILD_DIR ${PROJECT_BINARY_DIR}/replay CACHE INTERNAL "where the page's files are built")

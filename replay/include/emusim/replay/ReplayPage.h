@@ -55,6 +55,13 @@ public:
   void renderVideo(const std::filesystem::path& htmlPath, const std::filesystem::path& mp4Path, int frames,
                    double fps) const;
 
+  // The page's curves from every joint's: the (at most maxJoints) joints whose cumulative work reaches
+  // the largest magnitude at any time, largest first (equal ones in their given order); joints that
+  // do no work at all (locked or motionless coordinates) are left out. Throws emusim::Error, as
+  // render() does, if a joint's series is not as long as time_s.
+  static ReplayCurves curvesWithMostWork(const std::vector<double>& time_s, const std::vector<ReplayJointCurve>& joints,
+                                         std::size_t maxJoints = kMaxJoints);
+
   // The curves as the page's JSON ({"time_s": [...], "joints": [{"name", "torque_Nm", "work_J"}]}),
   // with '<' written as \u003c so the text cannot close the page's <script> element.
   static std::string curvesJson(const ReplayCurves& curves);

@@ -15,6 +15,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -155,4 +156,25 @@ TEST_CASE("replay video: bad frame counts and rates are refused before anything 
   CHECK_THROWS_WITH(page.renderVideo(dir / "replay.html", dir / "v.mp4", 10, 30),
                     Catch::EndsWith("render_video.mjs not found"));
   fs::remove_all(dir);
+}
+
+TEST_CASE("replay page: the joints with the most work are chosen, largest peak first") {
+  using emusim::replay::ReplayJointCurve;
+  const std::vector<double> t = {0, 1, 2};
+  const std::vector<ReplayJointCurve> all = {
+      {"locked", {0, 0, 0}, {0, 0, 0}},           // no work: left out
+      {"small", {1, 1, 1}, {0, 0.5, 1.0}},
+      {"cyclic", {2, -2, 2}, {0, -3.0, 0.0}},     // ends at 0 J but reached 3 J: counts by its peak
+      {"large", {4, 4, 4}, {0, 2.0, 4.0}},
+      {"small_too", {1, 1, 1}, {0, 1.0, 0.5}}};
+  const ReplayCurves top = ReplayPage::curvesWithMostWork(t, all, 3);
+  REQUIRE(top.joints.size() == 3);
+  CHECK(top.joints[0].name == "large");
+  CHECK(top.joints[1].name == "cyclic");
+  CHECK(top.joints[2].name == "small");  // ties with small_too at 1 J: the given order
+  CHECK(top.time_s == t);
+  CHECK(ReplayPage::curvesWithMostWork(t, all).joints.size() == 4);
+  std::vector<ReplayJointCurve> bad = all;
+  bad[1].work_J.pop_back();
+  CHECK_THROWS_WITH(ReplayPage::curvesWithMostWork(t, bad), Catch::Contains("joint 'small' has 3 torque and 2 work"));
 }

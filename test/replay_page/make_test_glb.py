@@ -35,7 +35,7 @@ def box(sx, sy, sz):
 class Builder:
     def __init__(self):
         self.bin = bytearray()
-        self.gltf = {"asset": {"version": "2.0", "generator": "emusim test/replay/make_test_glb.py"},
+        self.gltf = {"asset": {"version": "2.0", "generator": "emusim test/replay_page/make_test_glb.py"},
                      "buffers": [], "bufferViews": [], "accessors": [], "meshes": [], "materials": [],
                      "nodes": [], "scenes": [{"nodes": []}], "scene": 0, "animations": []}
 

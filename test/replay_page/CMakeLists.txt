@@ -3,7 +3,7 @@
 if(TARGET emusim::replay)
   set(replay_page_lib emusim::replay)
 else()
-  # Until the library replay/ exists (branch replay-glb), the page writer is built here on its own.
+  # Without the library replay/ (branch replay-glb not merged yet), the page writer is built here on its own.
   add_library(emusim_replay_page_for_tests STATIC)
   target_include_directories(emusim_replay_page_for_tests PUBLIC ${PROJECT_SOURCE_DIR}/replay/include)
   emusim_replay_page_sources(emusim_replay_page_for_tests)
