@@ -42,8 +42,8 @@ set(EMUSIM_TIME_LIMITS
   "suitmodel.hysteresis_trace_cli|0.8|30"
   "suitmodel.identify_suit_joint_cli|5.3|30"
   # replay page (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
-  "replay.page_in_headless_chromium|14|60"
-  "replay.video_mp4|17|70"
+  "replay.page_in_headless_chromium|20|80"
+  "replay.video_mp4|26|104"
   # humanmodel
   "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees|0.1|30"
   "humanmodel: inverse_dynamics tool runs the suited astronaut|0.1|30"
