@@ -44,6 +44,7 @@ set(EMUSIM_TIME_LIMITS
   # replay page (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
   "replay.page_in_headless_chromium|20|80"
   "replay.video_mp4|26|104"
+  "replay.real_task_page_in_headless_chromium|20|80"
   # humanmodel
   "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees|0.1|30"
   "humanmodel: inverse_dynamics tool runs the suited astronaut|0.1|30"

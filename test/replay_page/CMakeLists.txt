@@ -27,4 +27,13 @@ add_test(NAME replay.video_mp4
           $<TARGET_FILE:replay_test_page> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/video ${python})
 set_tests_properties(replay.page_in_headless_chromium replay.video_mp4 PROPERTIES
   LABELS browser SKIP_RETURN_CODE 77 RESOURCE_LOCK headless_chromium)
+# A real run's page, where emusim_task writes the .glb (the library replay/, branch replay-glb).
+if(TARGET emusim_task AND TARGET emusim::replay)
+  add_test(NAME replay.real_task_page_in_headless_chromium
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_real_page_test.sh $<TARGET_FILE:emusim_task> ${PROJECT_SOURCE_DIR}/models
+            ${EMUSIM_REPLAY_WEB_BUILD_DIR} $<TARGET_FILE:replay_test_page> ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/real_task)
+  set_tests_properties(replay.real_task_page_in_headless_chromium PROPERTIES
+    LABELS browser SKIP_RETURN_CODE 77 RESOURCE_LOCK headless_chromium)
+endif()
 emusim_time_limits_here()

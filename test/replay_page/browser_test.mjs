@@ -17,8 +17,9 @@ function fail(message) {
 const replay = await openReplay(page, { width: 1280, height: 720 });
 try {
   console.log(`ready: duration_s ${replay.duration_s}, frames ${replay.frames}`);
-  // The test .glb's animation runs 2 s over 41 frames (make_test_glb.py); float32 times, so 1e-6.
-  if (Math.abs(replay.duration_s - Number(durationText)) > 1e-6) fail(`duration_s ${replay.duration_s}, expected ${durationText}`);
+  // As the caller expects (the test .glb: 2 s over 41 frames; a real run: its coordinates.mot). The
+  // .glb's times are float32: 1e-6 relative.
+  if (Math.abs(replay.duration_s - Number(durationText)) > 1e-6 * Math.max(1, Number(durationText))) fail(`duration_s ${replay.duration_s}, expected ${durationText}`);
   if (replay.frames !== Number(framesText)) fail(`frames ${replay.frames}, expected ${framesText}`);
   const view = replay.page.locator('#view canvas');
   await replay.page.evaluate(() => window.emusimReplay.setModelVisible(false));

@@ -257,8 +257,8 @@ async function start() {
   };
   applyTime(0);
 
-  // Camera: in front of the astronaut (+x) and to its right (+z), a little above, on the whole
-  // scene's box at t = 0 (the task bodies included).
+  // Camera: on the astronaut's right (+z), a little in front (+x) and above, so that a task body in
+  // front of it (the payload, the module) does not hide it; framing the whole scene's box at t = 0.
   model.updateMatrixWorld(true);
   const box = new THREE.Box3().setFromObject(model);
   const size = box.getSize(new THREE.Vector3());
@@ -266,7 +266,7 @@ async function start() {
   const radius = Math.max(0.5 * size.length(), 0.3);
   const camera = new THREE.PerspectiveCamera(35, 1, radius / 100, radius * 100);
   const distance = radius / Math.sin(THREE.MathUtils.degToRad(35 / 2)) * 1.05;
-  camera.position.copy(centre).add(new THREE.Vector3(0.75, 0.3, 0.6).normalize().multiplyScalar(distance));
+  camera.position.copy(centre).add(new THREE.Vector3(0.45, 0.35, 1.0).normalize().multiplyScalar(distance));
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.copy(centre);
   controls.update();
