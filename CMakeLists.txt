@@ -83,6 +83,15 @@ if(EMUSIM_BUILD_PYTHON AND NOT EMUSIM_FUZZ)
   endif()
 endif()
 
+# The replay page (issue 24): replay/web builds the three.js bundle when npm is found, and the page
+# writer (replay/src/ReplayPage.cpp) is compiled into the replay library, made above.
+if(EXISTS ${PROJECT_SOURCE_DIR}/replay/web/CMakeLists.txt)
+  add_subdirectory(replay/web)
+  if(TARGET emusim_replay)
+    emusim_replay_page_sources(emusim_replay)
+  endif()
+endif()
+
 # The figure scripts, in bin/ beside the programs (cmake/EmusimPython.cmake); every program
 # depends on them, so the Quick start's one target brings its figure script along. (The two model
 # generators, models/astronaut/generate_astronaut.py and models/samples/make_reach_motion.py, use

@@ -27,6 +27,7 @@ set(EMUSIM_TIME_LIMITS
   "sweep_slurm_script_tests|0.1|30"
   "hardening_tests|0.4|30"
   "input_messages_tests|0.1|30"
+  "replay_page_tests|0.1|30"
   # foundation
   "foundation.simbody_code_built_as_Release_runs|0.1|30"
   "foundation.simbody_code_built_as_Debug_runs|0.1|30"
@@ -41,6 +42,10 @@ set(EMUSIM_TIME_LIMITS
   # suitmodel
   "suitmodel.hysteresis_trace_cli|0.8|30"
   "suitmodel.identify_suit_joint_cli|5.3|30"
+  # replay page (issue 24): headless chromium with software WebGL (SwiftShader); the video: 12 frames, ffmpeg
+  "replay.page_in_headless_chromium|20|80"
+  "replay.video_mp4|26|104"
+  "replay.real_task_page_in_headless_chromium|20|80"
   # humanmodel
   "humanmodel: inverse_dynamics tool writes the storage file for a .mot in degrees|0.1|30"
   "humanmodel: inverse_dynamics tool runs the suited astronaut|0.1|30"
