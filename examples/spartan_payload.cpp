@@ -14,6 +14,7 @@
 #include "emusim/foundation/PythonScripts.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/replay/TaskReplay.h"
+#include "emusim/replay/ReplayCurvesOf.h"
 #include "emusim/replay/WriteReplay.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/TaskBatch.h"
@@ -295,8 +296,11 @@ int run(int argc, char** argv) {
   // global, so models are not built concurrently).
   if (replayPage)
     for (std::size_t k = 0; k < runs.size(); ++k)
+    {
+      const emusim::replay::ReplayCurves curves = emusim::taskReplayCurves(runs[k].result);
       emusim::writeReplay(tmp.string() + "/" + (k < conditions.size() ? "" : otherStart + "_start/") + conditions[k % conditions.size()],
-                          emusim::taskReplayScene(runs[k].result, taskFile));
+                          emusim::taskReplayScene(runs[k].result, taskFile), "replay", &curves);
+    }
   std::ostringstream setup;
   setup << "Task (" << taskFile << "): " << base.payload.path.description() << "; payload " << base.payload.mass_kg << " kg, uniform box "
         << base.payload.size_m[0] << " x " << base.payload.size_m[1] << " x " << base.payload.size_m[2]
@@ -375,8 +379,14 @@ int run(int argc, char** argv) {
   if (sens)
     for (const char* f : {"sensitivity.csv", "sensitivity_findings.csv"}) std::cout << "wrote: " << (target / f).string() << "\n";
   if (figures) std::cout << "wrote: " << (target / "figures").string() << "/\n";
-  if (replayPage)
-    for (const std::string& c : conditions) std::cout << "wrote: " << (target / c / "replay.glb").string() << "\n";
+  if (replayPage) {
+    const std::string pageMissing = emusim::replayPageMissing();
+    for (const std::string& c : conditions) {
+      std::cout << "wrote: " << (target / c / "replay.glb").string() << "\n";
+      if (pageMissing.empty()) std::cout << "wrote: " << (target / c / "replay.html").string() << "\n";
+    }
+    if (!pageMissing.empty()) std::cerr << "note: " << pageMissing << "\n";
+  }
   return 0;
 }
 

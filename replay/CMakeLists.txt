@@ -10,6 +10,7 @@ emusim_add_library(replay
     src/JsonText.cpp
     src/MeshShapes.cpp
     src/MotionReplay.cpp
+    src/ReplayCurvesOf.cpp
     src/ReplayGlb.cpp
     src/ReplayScene.cpp
     src/SegmentShape.cpp

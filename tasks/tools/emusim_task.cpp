@@ -15,6 +15,7 @@
 #include "emusim/foundation/ToolMain.h"
 #include "emusim/foundation/Units.h"
 #include "emusim/replay/TaskReplay.h"
+#include "emusim/replay/ReplayCurvesOf.h"
 #include "emusim/replay/WriteReplay.h"
 #include "emusim/tasks/EnergyBalance.h"
 #include "emusim/tasks/ResultValidity.h"
@@ -91,7 +92,9 @@ Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
   app->add_flag("--replay", a.replay, "also run the ID -> FD round trip of every condition (checks.csv)");
   app->add_flag("--replay-page", a.replayPage,
                 "also write DIR/<condition>/replay.glb, the condition's 3D replay (glTF 2.0: the astronaut, the EMU when "
-                "suited, the task's bodies and the foot restraint, animated at the recorded frames) (default off)");
+                "suited, the task's bodies and the foot restraint, animated at the recorded frames), and replay.html, a "
+                "page that plays it beside the joint torque and work curves, opened from the file with no network "
+                "(default off)");
   app->add_flag("--thesis-start", a.thesisStart,
                 "start in the task's initial posture as it is (the thesis's procedure), not in static equilibrium "
                 "(the default): the body then relaxes under its passive joints");
@@ -247,9 +250,11 @@ int run(int argc, char** argv) {
   for (const emusim::TaskRun& r : runs) {
     fs::create_directory(out.path(r.result.condition));
     emusim::writeConditionFiles(r.result, out.path(r.result.condition));
-    if (a.replayPage)
-      emusim::writeReplay(out.path(r.result.condition),
-                          emusim::taskReplayScene(r.result, def.file, def.astronautDir));
+    if (a.replayPage) {
+      const emusim::replay::ReplayCurves curves = emusim::taskReplayCurves(r.result);
+      emusim::writeReplay(out.path(r.result.condition), emusim::taskReplayScene(r.result, def.file, def.astronautDir),
+                          "replay", &curves);
+    }
   }
   emusim::writeFileAtomically(out.path("summary.csv"), summary);
   emusim::writeFileAtomically(out.path("checks.csv"), checks);
@@ -260,9 +265,14 @@ int run(int argc, char** argv) {
   for (const char* f : {"summary.csv", "checks.csv"}) std::cout << "wrote: " << (out.target() / f).string() << "\n";
   for (const emusim::TaskRun& r : runs) std::cout << "wrote: " << (out.target() / r.result.condition).string() << "/\n";
   if (a.figures) std::cout << "wrote: " << (out.target() / "figures").string() << "/\n";
-  if (a.replayPage)
-    for (const emusim::TaskRun& r : runs)
+  if (a.replayPage) {
+    const std::string pageMissing = emusim::replayPageMissing();
+    for (const emusim::TaskRun& r : runs) {
       std::cout << "wrote: " << (out.target() / r.result.condition / "replay.glb").string() << "\n";
+      if (pageMissing.empty()) std::cout << "wrote: " << (out.target() / r.result.condition / "replay.html").string() << "\n";
+    }
+    if (!pageMissing.empty()) std::cerr << "note: " << pageMissing << "\n";
+  }
   return 0;
 }
 

@@ -16,6 +16,7 @@
 #include "emusim/humanmodel/HumanModel.h"
 #include "emusim/humanmodel/KinematicsTable.h"
 #include "emusim/replay/MotionReplay.h"
+#include "emusim/replay/ReplayCurvesOf.h"
 #include "emusim/replay/WriteReplay.h"
 #include "emusim/suitmodel/SuitDefinition.h"
 #include "emusim/tasks/JointWork.h"
@@ -224,7 +225,8 @@ int run(int argc, char** argv) {
     if (replay) {
       const std::filesystem::path glb(a.replay);
       const std::string folder = glb.has_parent_path() ? glb.parent_path().string() : ".";
-      emusim::writeReplay(folder, *replay, glb.stem().string());
+      const emusim::replay::ReplayCurves curves = emusim::motionReplayCurves(cost);
+      emusim::writeReplay(folder, *replay, glb.stem().string(), &curves);
     }
   } catch (...) {
     if (a.suit) std::remove(a.summary.c_str());
@@ -236,7 +238,14 @@ int run(int argc, char** argv) {
     std::cout << emusim::suitCostTable(a.summary).text() << "\n  (coordinates with at least 1 % of the suited work, and the "
               << "total; every coordinate in the file)\n\nwrote: " << a.summary << "\n";
   std::cout << "wrote: " << a.output << "\n";
-  if (replay) std::cout << "wrote: " << a.replay << "\n";
+  if (replay) {
+    std::cout << "wrote: " << a.replay << "\n";
+    // TODO(issue 24): the page is not yet checked by requireReplaceableFile as the .glb is.
+    if (emusim::replayPageMissing().empty())
+      std::cout << "wrote: " << a.replay.substr(0, a.replay.size() - 4) << ".html\n";
+    else
+      std::cerr << "note: " << emusim::replayPageMissing() << "\n";
+  }
   return 0;
 }
 
