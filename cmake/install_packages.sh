@@ -11,6 +11,11 @@ emusim_test_packages=(slurm-wlm munge)
 # commands (not by `run`); without them the Python package is not built and its tests are skipped.
 emusim_python_packages=(pybind11-dev python3-dev python3-numpy python3-pytest jupyter-nbconvert python3-ipykernel
                         python3-nbformat python3-pandas)
+# The replay page's browser test and video renderer (replay/web, test/replay_page): Debian's
+# chromium, driven headless by npm's playwright-core, and ffmpeg. node and npm, which build the
+# page's three.js bundle, are the machine's own (Debian's npm would replace its newer nodejs);
+# without npm the page is not built and the browser tests report themselves skipped (exit 77).
+emusim_replay_packages=(chromium ffmpeg)
 emusim_install_missing() {
   local missing=() p sudo=""
   for p in "$@"; do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # emusim quick start: installs missing Debian 12 packages, builds in Release, then
 #   run   - runs the main job: the Spartan payload study (thesis sections 3.3.2 and 4.2), four
-#           conditions, into results/spartan_payload/
+#           conditions, into results/spartan_payload/, with each condition's 3D replay page
 #   test  - runs the whole CTest suite
 #   install PREFIX - builds what an install needs (the libraries, every program and script, the
 #           Python package; no tests) and installs into PREFIX. A PREFIX that does not exist yet is filled beside it
@@ -19,12 +19,14 @@ source "$root/cmake/install_packages.sh"
 emusim_install_missing "${emusim_base_packages[@]}"
 # Before configuring: the Python package is built only when CMake finds pybind11.
 if [[ "$mode" != run ]]; then emusim_install_missing "${emusim_python_packages[@]}"; fi
+# The replay page's browser tests and video: chromium and ffmpeg (npm and node come with the machine).
+if [[ "$mode" == test ]]; then emusim_install_missing "${emusim_replay_packages[@]}"; fi
 build=${EMUSIM_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMUSIM_WERROR="${EMUSIM_WERROR:-OFF}"
 if [[ "$mode" == run ]]; then
   # Only what the main job needs: the study program and the libraries under it (no tests).
   cmake --build "$build" -j"$(nproc)" --target spartan_payload
-  "$build/bin/spartan_payload" --output "$root/results/spartan_payload"
+  "$build/bin/spartan_payload" --output "$root/results/spartan_payload" --replay-page
 elif [[ "$mode" == install ]]; then
   prefix=$(realpath -m "$2")
   cmake --build "$build" -j"$(nproc)" --target emusim_install_set
