@@ -3,6 +3,8 @@
 #include "emusim/foundation/FileOutput.h"
 #include "emusim/replay/ReplayGlb.h"
 
+#include <algorithm>
+
 namespace emusim {
 
 std::string replayPageMissing() {
@@ -12,7 +14,7 @@ std::string replayPageMissing() {
 }
 
 std::vector<std::string> writeReplay(const std::string& folder, const ReplayScene& scene, const std::string& stem,
-                                     const replay::ReplayCurves* curves) {
+                                     const replay::ReplayCurves* curves, int videoFrames) {
   const std::vector<std::uint8_t> glb = replayGlb(scene);
   const std::string glbText(glb.begin(), glb.end());
   const std::string path = folder + "/" + stem + ".glb";
@@ -20,8 +22,16 @@ std::vector<std::string> writeReplay(const std::string& folder, const ReplayScen
   std::vector<std::string> written{path};
   if (curves && replayPageMissing().empty()) {
     const std::string page = folder + "/" + stem + ".html";
-    replay::ReplayPage().write(page, glbText, *curves, scene.task + " - " + scene.condition);
+    const replay::ReplayPage writer;
+    writer.write(page, glbText, *curves, scene.task + " - " + scene.condition);
     written.push_back(page);
+    if (videoFrames > 0) {
+      const double duration_s = scene.time_s.empty() ? 0 : scene.time_s.back() - scene.time_s.front();
+      const double fps = duration_s > 0 ? std::min(60.0, std::max(1.0, videoFrames / duration_s)) : 1.0;
+      const std::string video = folder + "/" + stem + ".mp4";
+      writer.renderVideo(page, video, videoFrames, fps);
+      written.push_back(video);
+    }
   }
   return written;
 }

@@ -59,6 +59,8 @@ struct Arguments {
   double interval_s = 0.01;
   bool replay = false;
   bool replayPage = false;
+  bool video = false;
+  int videoFrames = emusim::kDefaultVideoFrames;
   bool figures = true;
   bool thesisStart = false;
   bool listTypes = false;
@@ -95,6 +97,11 @@ Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
                 "suited, the task's bodies and the foot restraint, animated at the recorded frames), and replay.html, a "
                 "page that plays it beside the joint torque and work curves, opened from the file with no network "
                 "(default off)");
+  app->add_flag("--video", a.video,
+                "with --replay-page, also DIR/<condition>/replay.mp4: the page rendered in headless chromium and encoded "
+                "by ffmpeg, for a machine without a display (default off)");
+  emusim::addNumber(*app, "--video-frames", a.videoFrames, emusim::integerIn(2, 1000), "N",
+                    "frames of the video, spread over the motion (about 1.3 s each to render)");
   app->add_flag("--thesis-start", a.thesisStart,
                 "start in the task's initial posture as it is (the thesis's procedure), not in static equilibrium "
                 "(the default): the body then relaxes under its passive joints");
@@ -123,6 +130,8 @@ Arguments parse(int argc, char** argv, std::optional<int>& exitNow) {
     throw UsageError{"--split-minimises must be 'active' or 'net', got '" + splitRule + "'"};
   a.split = splitRule == "net" ? emusim::TaskOptions::SplitMinimises::NetTorque : emusim::TaskOptions::SplitMinimises::ActiveTorque;
   if (a.listTypes) return a;
+  if (a.video && !a.replayPage) throw UsageError{"--video needs --replay-page (the video is the page's)"};
+  if (app->count("--video-frames") && !a.video) throw UsageError{"--video-frames needs --video"};
   if (a.task.empty()) throw UsageError{"--task FILE is required"};
   if (a.output.empty()) throw UsageError{"--output DIR is required"};
   return a;
@@ -253,7 +262,7 @@ int run(int argc, char** argv) {
     if (a.replayPage) {
       const emusim::replay::ReplayCurves curves = emusim::taskReplayCurves(r.result);
       emusim::writeReplay(out.path(r.result.condition), emusim::taskReplayScene(r.result, def.file, def.astronautDir),
-                          "replay", &curves);
+                          "replay", &curves, a.video ? a.videoFrames : 0);
     }
   }
   emusim::writeFileAtomically(out.path("summary.csv"), summary);
@@ -270,6 +279,8 @@ int run(int argc, char** argv) {
     for (const emusim::TaskRun& r : runs) {
       std::cout << "wrote: " << (out.target() / r.result.condition / "replay.glb").string() << "\n";
       if (pageMissing.empty()) std::cout << "wrote: " << (out.target() / r.result.condition / "replay.html").string() << "\n";
+      if (pageMissing.empty() && a.video)
+        std::cout << "wrote: " << (out.target() / r.result.condition / "replay.mp4").string() << "\n";
     }
     if (!pageMissing.empty()) std::cerr << "note: " << pageMissing << "\n";
   }
