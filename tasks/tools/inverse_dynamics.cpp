@@ -196,7 +196,12 @@ int run(int argc, char** argv) {
   emusim::requireReplaceableFile("--output", a.output, kSignature, inputs);
   if (a.suit) emusim::requireReplaceableFile("--summary", a.summary, kSignature, inputs);
   // The .glb's first bytes are its JSON, whose asset.generator carries the signature.
-  if (!a.replay.empty()) emusim::requireReplaceableFile("--replay-page", a.replay, kSignature, inputs);
+  if (!a.replay.empty()) {
+    emusim::requireReplaceableFile("--replay-page", a.replay, kSignature, inputs);
+    // The page's head names its generator (replay/web/replay.html.in): only a page emusim wrote is replaced.
+    emusim::requireReplaceableFile("--replay-page", a.replay.substr(0, a.replay.size() - 4) + ".html",
+                                   "emusim replay page", inputs);
+  }
   const emusim::KinematicsTable table = emusim::KinematicsTable::readFile(a.kinematics);
   if (table.frameCount() > a.maxFrames)
     throw emusim::Error(a.kinematics + ": " + std::to_string(table.frameCount()) + " frames, more than --max-frames " +
@@ -240,7 +245,6 @@ int run(int argc, char** argv) {
   std::cout << "wrote: " << a.output << "\n";
   if (replay) {
     std::cout << "wrote: " << a.replay << "\n";
-    // TODO(issue 24): the page is not yet checked by requireReplaceableFile as the .glb is.
     if (emusim::replayPageMissing().empty())
       std::cout << "wrote: " << a.replay.substr(0, a.replay.size() - 4) << ".html\n";
     else
